@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared test helpers (tests/testing): reference-data lookup, numeric differentiation, graphs.
+file(GLOB OASIS_TESTING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testing/*.cc)
+add_library(oasis_testing STATIC ${OASIS_TESTING_SOURCES})
+target_include_directories(oasis_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(oasis_testing PUBLIC oasis::factors GTest::gtest)
+target_compile_definitions(oasis_testing PUBLIC
+  OASIS_SHARED_DATA_DIR="${OASIS_SHARED_DATA_DIR}"
+  OASIS_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  OASIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# One test program per module: tests/<module>/*_test.cc -> oasis_<module>_tests, each test case
+# registered with ctest.
+function(oasis_module_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  if(NOT sources)
+    return()
+  endif()
+  set(target oasis_${module}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE oasis_testing GTest::gtest_main ${ARGN})
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES LABELS ${module})
+endfunction()
+
+oasis_module_tests(base oasis::base)
+oasis_module_tests(factors oasis::factors Ceres::ceres)
+if(TARGET oasis::core)
+  oasis_module_tests(core oasis::core Ceres::ceres)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake)
+endif()
