@@ -212,17 +212,17 @@ oasis_testing/fast:
 .PHONY : oasis_testing/fast
 
 #=============================================================================
-# Target rules for targets named oasis_factors_tests
+# Target rules for targets named oasis_relative_pose_factor_test
 
 # Build rule for target.
-oasis_factors_tests: cmake_check_build_system
-	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 oasis_factors_tests
-.PHONY : oasis_factors_tests
+oasis_relative_pose_factor_test: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 oasis_relative_pose_factor_test
+.PHONY : oasis_relative_pose_factor_test
 
 # fast build rule for target.
-oasis_factors_tests/fast:
-	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/oasis_factors_tests.dir/build.make tests/CMakeFiles/oasis_factors_tests.dir/build
-.PHONY : oasis_factors_tests/fast
+oasis_relative_pose_factor_test/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/oasis_relative_pose_factor_test.dir/build.make tests/CMakeFiles/oasis_relative_pose_factor_test.dir/build
+.PHONY : oasis_relative_pose_factor_test/fast
 
 # Help Target
 help:
@@ -239,7 +239,7 @@ help:
 	@echo "... test"
 	@echo "... oasis_base"
 	@echo "... oasis_factors"
-	@echo "... oasis_factors_tests"
+	@echo "... oasis_relative_pose_factor_test"
 	@echo "... oasis_testing"
 .PHONY : help
 

@@ -11,19 +11,19 @@ target_compile_definitions(oasis_testing PUBLIC
   OASIS_BINARY_DIR="${PROJECT_BINARY_DIR}"
   OASIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# One test program per module: tests/<module>/*_test.cc -> oasis_<module>_tests, each test case
-# registered with ctest.
+# One test program per file: tests/<module>/<name>_test.cc -> oasis_<name>_test, each test case
+# registered with ctest and labelled with its module. A test file links the module's library.
 function(oasis_module_tests module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
-  if(NOT sources)
-    return()
-  endif()
-  set(target oasis_${module}_tests)
-  add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE oasis_testing GTest::gtest_main ${ARGN})
-  target_compile_options(${target} PRIVATE -Wall -Wextra)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
-    WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES LABELS ${module})
+  foreach(source ${sources})
+    get_filename_component(name ${source} NAME_WE)
+    set(target oasis_${name})
+    add_executable(${target} ${source})
+    target_link_libraries(${target} PRIVATE oasis_testing GTest::gtest_main ${ARGN})
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+      WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES LABELS ${module})
+  endforeach()
 endfunction()
 
 oasis_module_tests(base oasis::base)

@@ -4,4 +4,4 @@
 # 
 # This file includes the relevant testing commands required for 
 # testing this directory and lists subdirectories to be tested as well.
-include("/work/main/build/tests/oasis_factors_tests[1]_include.cmake")
+include("/work/main/build/tests/oasis_relative_pose_factor_test[1]_include.cmake")

@@ -187,25 +187,25 @@ oasis_testing/fast:
 .PHONY : oasis_testing/fast
 
 # Convenience name for target.
-tests/CMakeFiles/oasis_factors_tests.dir/rule:
-	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/oasis_factors_tests.dir/rule
-.PHONY : tests/CMakeFiles/oasis_factors_tests.dir/rule
+tests/CMakeFiles/oasis_relative_pose_factor_test.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/oasis_relative_pose_factor_test.dir/rule
+.PHONY : tests/CMakeFiles/oasis_relative_pose_factor_test.dir/rule
 
 # Convenience name for target.
-oasis_factors_tests: tests/CMakeFiles/oasis_factors_tests.dir/rule
-.PHONY : oasis_factors_tests
+oasis_relative_pose_factor_test: tests/CMakeFiles/oasis_relative_pose_factor_test.dir/rule
+.PHONY : oasis_relative_pose_factor_test
 
 # fast build rule for target.
-oasis_factors_tests/fast:
-	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/oasis_factors_tests.dir/build.make tests/CMakeFiles/oasis_factors_tests.dir/build
-.PHONY : oasis_factors_tests/fast
+oasis_relative_pose_factor_test/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/oasis_relative_pose_factor_test.dir/build.make tests/CMakeFiles/oasis_relative_pose_factor_test.dir/build
+.PHONY : oasis_relative_pose_factor_test/fast
 
 factors/relative_pose_factor_test.o: factors/relative_pose_factor_test.cc.o
 .PHONY : factors/relative_pose_factor_test.o
 
 # target to build an object file
 factors/relative_pose_factor_test.cc.o:
-	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/oasis_factors_tests.dir/build.make tests/CMakeFiles/oasis_factors_tests.dir/factors/relative_pose_factor_test.cc.o
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/oasis_relative_pose_factor_test.dir/build.make tests/CMakeFiles/oasis_relative_pose_factor_test.dir/factors/relative_pose_factor_test.cc.o
 .PHONY : factors/relative_pose_factor_test.cc.o
 
 factors/relative_pose_factor_test.i: factors/relative_pose_factor_test.cc.i
@@ -213,7 +213,7 @@ factors/relative_pose_factor_test.i: factors/relative_pose_factor_test.cc.i
 
 # target to preprocess a source file
 factors/relative_pose_factor_test.cc.i:
-	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/oasis_factors_tests.dir/build.make tests/CMakeFiles/oasis_factors_tests.dir/factors/relative_pose_factor_test.cc.i
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/oasis_relative_pose_factor_test.dir/build.make tests/CMakeFiles/oasis_relative_pose_factor_test.dir/factors/relative_pose_factor_test.cc.i
 .PHONY : factors/relative_pose_factor_test.cc.i
 
 factors/relative_pose_factor_test.s: factors/relative_pose_factor_test.cc.s
@@ -221,7 +221,7 @@ factors/relative_pose_factor_test.s: factors/relative_pose_factor_test.cc.s
 
 # target to generate assembly for a file
 factors/relative_pose_factor_test.cc.s:
-	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/oasis_factors_tests.dir/build.make tests/CMakeFiles/oasis_factors_tests.dir/factors/relative_pose_factor_test.cc.s
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/oasis_relative_pose_factor_test.dir/build.make tests/CMakeFiles/oasis_relative_pose_factor_test.dir/factors/relative_pose_factor_test.cc.s
 .PHONY : factors/relative_pose_factor_test.cc.s
 
 testing/numeric_jacobian.o: testing/numeric_jacobian.cc.o
@@ -285,7 +285,7 @@ help:
 	@echo "... list_install_components"
 	@echo "... rebuild_cache"
 	@echo "... test"
-	@echo "... oasis_factors_tests"
+	@echo "... oasis_relative_pose_factor_test"
 	@echo "... oasis_testing"
 	@echo "... factors/relative_pose_factor_test.o"
 	@echo "... factors/relative_pose_factor_test.i"
