@@ -1,0 +1,8 @@
+# Benchmarks: programs that measure and print (never timed assertions). Run with
+# OPENBLAS_NUM_THREADS=1, as scripts/bench_* do.
+if(TARGET oasis::core)
+  oasis_add_program(bench_backend
+    SOURCES backend/bench_backend.cc backend/ceres_example_formulation.cc
+    DEPS oasis::core oasis::examples_common Ceres::ceres gflags glog::glog)
+  target_compile_definitions(bench_backend PRIVATE OASIS_SHARED_DATA_DIR="${OASIS_SHARED_DATA_DIR}")
+endif()

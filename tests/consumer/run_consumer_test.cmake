@@ -1,0 +1,20 @@
+# Script mode: install, configure, build, run. Any failing step fails the test with its output.
+file(REMOVE_RECURSE ${SCRATCH_DIR})
+function(run_step name)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE output
+                  ERROR_VARIABLE output)
+  if(NOT result EQUAL 0)
+    message(FATAL_ERROR "consumer test: ${name} failed (${result}):\n${output}")
+  endif()
+  message(STATUS "${name}: ok")
+  set(last_output "${output}" PARENT_SCOPE)
+endfunction()
+run_step(install ${CMAKE_COMMAND} --install ${OASIS_BINARY_DIR} --prefix ${SCRATCH_DIR}/prefix)
+run_step(configure ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${SCRATCH_DIR}/build
+         -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${SCRATCH_DIR}/prefix)
+run_step(build ${CMAKE_COMMAND} --build ${SCRATCH_DIR}/build)
+run_step(run ${SCRATCH_DIR}/build/consumer)
+message(STATUS "${last_output}")
+if(NOT last_output MATCHES "consumer: x of pose 2 = 2.000000")
+  message(FATAL_ERROR "consumer test: unexpected output: ${last_output}")
+endif()

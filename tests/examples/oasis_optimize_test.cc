@@ -1,0 +1,124 @@
+// The oasis_optimize program end to end: exit codes, messages and that a refused input writes
+// nothing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "testing/shared_data.h"
+
+namespace oasis {
+namespace {
+
+struct ProgramRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+ProgramRun RunOptimize(const std::string& arguments) {
+  const std::string command =
+      std::string(OASIS_BINARY_DIR) + "/bin/oasis_optimize " + arguments + " 2>&1";
+  ProgramRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[4096];
+  while (fgets(buffer, sizeof(buffer), pipe) != nullptr) run.output += buffer;
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+// The number after "key": in a flat JSON text (NaN if absent).
+double JsonNumber(const std::string& json, const std::string& key) {
+  const size_t at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(json.substr(at + key.size() + 4));
+}
+
+bool Exists(const std::string& path) { return std::ifstream(path).good(); }
+
+std::string ScratchFile(const std::string& name) {
+  const std::string path = std::string(OASIS_BINARY_DIR) + "/oasis_optimize_test_" + name;
+  std::remove(path.c_str());
+  return path;
+}
+
+std::string WriteFile(const std::string& name, const std::string& contents) {
+  const std::string path = ScratchFile(name);
+  std::ofstream(path) << contents;
+  return path;
+}
+
+TEST(OasisOptimizeTest, RefusesAMalformedFileWithTheLineAndWritesNothing) {
+  const std::string input = WriteFile("bad.g2o",
+                                      "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\n"
+                                      "VERTEX_SE3:QUAT 1 1 0 0 0 0 0 1\n"
+                                      "EDGE_SE3:QUAT 0 1 1 0 0 0 0 0 1 1 0 0 0 0 0 1 0 0 0\n");
+  const std::string output = ScratchFile("bad_out.g2o");
+  const std::string json = ScratchFile("bad_out.json");
+  const ProgramRun run = RunOptimize("--input=" + input + " --output=" + output + " --json=" + json);
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("line 3"), std::string::npos) << run.output;
+  EXPECT_FALSE(Exists(output));
+  EXPECT_FALSE(Exists(json));
+}
+
+TEST(OasisOptimizeTest, RefusesMissingInputAndUnknownOptions) {
+  EXPECT_EQ(RunOptimize("").exit_code, 1);
+  const ProgramRun missing = RunOptimize("--input=/nonexistent/graph.g2o");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("/nonexistent/graph.g2o"), std::string::npos) << missing.output;
+  const ProgramRun bad_init = RunOptimize("--input=x.g2o --init=magic");
+  EXPECT_EQ(bad_init.exit_code, 1);
+  EXPECT_NE(bad_init.output.find("magic"), std::string::npos) << bad_init.output;
+}
+
+TEST(OasisOptimizeTest, OptimizesAndWritesEveryOutput) {
+  OASIS_REQUIRE_SHARED_FILE(input, "posegraphs/tinyGrid3D.g2o");
+  const std::string output = ScratchFile("tiny_out.g2o");
+  const std::string tum = ScratchFile("tiny_out.txt");
+  const std::string json = ScratchFile("tiny_out.json");
+  const ProgramRun run = RunOptimize("--input=" + input + " --output=" + output + " --tum=" + tum +
+                              " --json=" + json);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("CONVERGENCE"), std::string::npos) << run.output;
+  ASSERT_TRUE(Exists(output));
+  ASSERT_TRUE(Exists(tum));
+  std::stringstream summary;
+  summary << std::ifstream(json).rdbuf();
+  for (const char* key : {"\"num_nodes\": 9", "\"num_edges\": 11", "\"initial_cost\"",
+                          "\"final_cost\"", "\"iterations\"", "\"termination\": \"CONVERGENCE\"",
+                          "\"solve_seconds\"", "\"total_seconds\""}) {
+    EXPECT_NE(summary.str().find(key), std::string::npos) << key << " in " << summary.str();
+  }
+  // The optimized graph reads back at the optimum: it starts where the first run ended.
+  const double optimum = JsonNumber(summary.str(), "final_cost");
+  const ProgramRun again = RunOptimize("--input=" + output + " --init=odometry --json=" + json);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  std::stringstream second;
+  second << std::ifstream(json).rdbuf();
+  EXPECT_NEAR(JsonNumber(second.str(), "initial_cost"), optimum, 1e-9 * optimum) << second.str();
+  EXPECT_NEAR(JsonNumber(second.str(), "final_cost"), optimum, 1e-9 * optimum) << second.str();
+}
+
+TEST(OasisOptimizeTest, CubicleNeedsExplicitRepair) {
+  OASIS_REQUIRE_SHARED_FILE(input, "posegraphs/cubicle.g2o");
+  const std::string output = ScratchFile("cubicle_out.g2o");
+  const ProgramRun strict = RunOptimize("--input=" + input + " --output=" + output);
+  EXPECT_EQ(strict.exit_code, 1) << strict.output;
+  EXPECT_NE(strict.output.find("5021"), std::string::npos) << strict.output;
+  EXPECT_NE(strict.output.find("line "), std::string::npos) << strict.output;
+  EXPECT_FALSE(Exists(output));
+  const ProgramRun repaired =
+      RunOptimize("--input=" + input + " --information=repair --max_iterations=3 --output=" + output);
+  EXPECT_EQ(repaired.exit_code, 0) << repaired.output;
+  EXPECT_NE(repaired.output.find("repaired 5021"), std::string::npos) << repaired.output;
+  EXPECT_TRUE(Exists(output));
+}
+
+}  // namespace
+}  // namespace oasis
