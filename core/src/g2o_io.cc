@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "oasis/core/atomic_file.h"
+#include "oasis/core/number_text.h"
 #include "oasis/factors/whitening.h"
 
 namespace oasis {
@@ -461,19 +462,6 @@ Status WriteG2oFile(const std::string& path, const G2oGraph& graph) {
   std::ostringstream text;
   OASIS_RETURN_IF_ERROR(WriteG2o(text, graph).WithContext(path));
   return WriteFileAtomically(path, text.str());
-}
-
-void AppendExactNumber(double value, std::string* text) {
-  char buffer[32];  // the longest shortest form of a double has 24 characters
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  text->append(buffer, result.ptr);
-}
-
-void AppendExactNumbers(const double* values, int count, std::string* text) {
-  for (int i = 0; i < count; ++i) {
-    text->push_back(' ');
-    AppendExactNumber(values[i], text);
-  }
 }
 
 }  // namespace oasis

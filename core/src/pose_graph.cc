@@ -25,14 +25,7 @@ struct Node {
 };
 
 Status ValidatePose(NodeId id, const Pose3& pose) {
-  const double norm = pose.rotation.norm();
-  if (!pose.translation.allFinite() || !std::isfinite(norm) || std::abs(norm - 1.0) > 1e-6) {
-    std::ostringstream message;
-    message << "node " << id << ": pose must be finite with a unit quaternion (translation "
-            << pose.translation.transpose() << ", quaternion norm " << norm << ")";
-    return InvalidArgumentError(message.str());
-  }
-  return Status::Ok();
+  return CheckPose(pose, "node " + std::to_string(id) + ": pose");
 }
 
 std::string NodeNotFound(NodeId id) {

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "oasis/core/atomic_file.h"
-#include "oasis/core/g2o_io.h"
+#include "oasis/core/number_text.h"
 
 namespace oasis {
 namespace {

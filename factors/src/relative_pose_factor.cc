@@ -10,14 +10,7 @@ namespace oasis {
 
 StatusOr<RelativePoseFactor> RelativePoseFactor::Create(const Pose3& T_a_b_measured,
                                                         const Matrix6d& information) {
-  const double norm = T_a_b_measured.rotation.norm();
-  if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-6 ||
-      !T_a_b_measured.translation.allFinite()) {
-    std::ostringstream message;
-    message << "relative pose measurement must be finite with a unit quaternion (norm " << norm
-            << ")";
-    return InvalidArgumentError(message.str());
-  }
+  OASIS_RETURN_IF_ERROR(CheckPose(T_a_b_measured, "relative pose measurement"));
   OASIS_ASSIGN_OR_RETURN(const Eigen::MatrixXd sqrt_information, SqrtInformation(information));
   return RelativePoseFactor(T_a_b_measured, information, sqrt_information);
 }

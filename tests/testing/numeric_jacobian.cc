@@ -2,8 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <ceres/gradient_checker.h>
+
 #include <Eigen/QR>
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <random>
+
+#include "oasis/factors/pose3_manifold.h"
+#include "oasis/factors/pose_factor_cost_function.h"
 
 namespace oasis::testing {
 namespace {
@@ -51,6 +59,75 @@ std::vector<Eigen::MatrixXd> NumericJacobians(const PoseFactor& factor,
     jacobians.push_back(J);
   }
   return jacobians;
+}
+
+::testing::AssertionResult JacobiansMatchNumeric(const PoseFactor& factor,
+                                                 const std::vector<Pose3>& poses,
+                                                 double tolerance) {
+  const auto analytic = AnalyticJacobians(factor, poses);
+  const auto numeric = NumericJacobians(factor, poses);
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const double error = (analytic[k] - numeric[k]).norm();
+    if (!(error < tolerance * (1.0 + numeric[k].norm()))) {
+      return ::testing::AssertionFailure()
+             << factor.type_name() << " pose " << k << ": |analytic - numeric| = " << error
+             << "\nanalytic\n" << analytic[k] << "\nnumeric\n" << numeric[k];
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult PassesGradientChecker(std::shared_ptr<const PoseFactor> factor,
+                                                 const std::vector<Pose3>& poses,
+                                                 double relative_precision) {
+  const PoseFactorCostFunction cost_function(factor);
+  Pose3Manifold manifold;
+  const std::vector<const ceres::Manifold*> manifolds(poses.size(), &manifold);
+  // Ceres' Ridders tableau starts at 32 × max(s, s |x|) with s the relative initial step: the
+  // default s = 1e-2 gives a 3 m first step at 10 m depth, across a whole camera baseline.
+  ceres::NumericDiffOptions options;
+  options.ridders_relative_initial_step_size = 1e-4;
+  const ceres::GradientChecker checker(&cost_function, &manifolds, options);
+  std::vector<std::array<double, kPoseAmbientSize>> blocks(poses.size());
+  std::vector<const double*> parameters;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    poses[k].ToParameters(blocks[k].data());
+    parameters.push_back(blocks[k].data());
+  }
+  ceres::GradientChecker::ProbeResults results;
+  if (checker.Probe(parameters.data(), relative_precision, &results)) {
+    return ::testing::AssertionSuccess();
+  }
+  auto failure = [&] {
+    return ::testing::AssertionFailure() << factor->type_name() << ": " << results.error_log;
+  };
+  // Probe also fails on a structural zero: Ceres' ambient-times-PlusJacobian product leaves
+  // ~1e-16 where the tangent Jacobian is exactly 0 (e.g. an attitude factor's yaw column), and
+  // Ceres compares two non-zero entries relatively. Accept only such entries, and only when the
+  // residuals with and without Jacobians agree (Probe's other check).
+  if (!results.return_value || results.local_jacobians.size() != poses.size() ||
+      results.local_numeric_jacobians.size() != poses.size()) {
+    return failure();
+  }
+  const Eigen::VectorXd residual = Residual(*factor, poses);
+  if (!((residual - results.residuals).norm() <= relative_precision * (1.0 + residual.norm()))) {
+    return failure();
+  }
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const Eigen::MatrixXd& user = results.local_jacobians[k];
+    const Eigen::MatrixXd& numeric = results.local_numeric_jacobians[k];
+    const double zero = 1e-9 * (1.0 + numeric.cwiseAbs().maxCoeff());
+    for (Eigen::Index i = 0; i < user.rows(); ++i) {
+      for (Eigen::Index j = 0; j < user.cols(); ++j) {
+        const double a = user(i, j), n = numeric(i, j);
+        const double error = std::abs(a - n);
+        const bool close = error <= relative_precision * std::max(std::abs(a), std::abs(n)) ||
+                           (std::abs(a) <= zero && std::abs(n) <= zero);
+        if (!close) return failure();
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
 }
 
 Pose3 RandomPose(unsigned seed, double scale) {

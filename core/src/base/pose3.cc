@@ -1,5 +1,8 @@
 #include "oasis/core/pose3.h"
 
+#include <cmath>
+#include <sstream>
+
 #include "oasis/core/so3.h"
 
 namespace oasis {
@@ -42,6 +45,17 @@ Vector6d Pose3::Minus(const Pose3& x) const {
   delta.head<3>() = translation - x.translation;
   delta.tail<3>() = LogQuaternion(rotation * x.rotation.conjugate());
   return delta;
+}
+
+Status CheckPose(const Pose3& pose, const std::string& what, double tolerance) {
+  const double norm = pose.rotation.norm();
+  if (pose.translation.allFinite() && std::isfinite(norm) && std::abs(norm - 1.0) <= tolerance) {
+    return Status::Ok();
+  }
+  std::ostringstream message;
+  message << what << " must be finite with a unit quaternion (translation "
+          << pose.translation.transpose() << ", quaternion norm " << norm << ")";
+  return InvalidArgumentError(message.str());
 }
 
 }  // namespace oasis

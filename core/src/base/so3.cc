@@ -48,7 +48,8 @@ Eigen::Matrix3d RightJacobianSO3(const Eigen::Vector3d& phi) {
     a = 0.5 - theta2 / 24.0;
     b = 1.0 / 6.0 - theta2 / 120.0;
   } else {
-    a = (1.0 - std::cos(theta)) / theta2;
+    const double sin_half = std::sin(0.5 * theta);
+    a = 2.0 * sin_half * sin_half / theta2;  // = (1 − cos θ)/θ², without the cancellation
     b = (theta - std::sin(theta)) / (theta2 * theta);
   }
   return Eigen::Matrix3d::Identity() - a * K + b * K * K;
@@ -58,10 +59,11 @@ Eigen::Matrix3d RightJacobianInverseSO3(const Eigen::Vector3d& phi) {
   const double theta2 = phi.squaredNorm();
   const double theta = std::sqrt(theta2);
   const Eigen::Matrix3d K = Hat(phi);
-  // 1/θ² − (1 + cos θ)/(2 θ sin θ), with its series 1/12 + θ²/720 near zero.
+  // 1/θ² − (1 + cos θ)/(2 θ sin θ) = 1/θ² − cot(θ/2)/(2θ) (no cancellation near π), with its
+  // series 1/12 + θ²/720 near zero.
   const double c = theta < kSmallAngle
                        ? 1.0 / 12.0 + theta2 / 720.0
-                       : 1.0 / theta2 - (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
+                       : 1.0 / theta2 - 1.0 / (2.0 * theta * std::tan(0.5 * theta));
   return Eigen::Matrix3d::Identity() + 0.5 * K + c * K * K;
 }
 

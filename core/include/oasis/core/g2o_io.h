@@ -94,10 +94,4 @@ Status WriteG2o(std::ostream& out, const G2oGraph& graph);
 // left as it was. Messages start with the path.
 Status WriteG2oFile(const std::string& path, const G2oGraph& graph);
 
-// Appends the shortest decimal text that reads back as exactly `value` (std::to_chars); shared
-// by the g2o and TUM writers.
-void AppendExactNumber(double value, std::string* text);
-// Appends `count` values, each preceded by a space.
-void AppendExactNumbers(const double* values, int count, std::string* text);
-
 }  // namespace oasis

@@ -10,8 +10,12 @@
 // Parameter-block layout (Ceres, g2o order): [x y z qx qy qz qw], Hamilton quaternion, scalar last.
 #pragma once
 
+#include <string>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
+#include "oasis/core/status.h"
 
 namespace oasis {
 
@@ -43,5 +47,10 @@ struct Pose3 {
   Pose3 Plus(const Vector6d& delta) const;   // T ⊞ δ
   Vector6d Minus(const Pose3& x) const;      // T ⊟ x  (this is T_y)
 };
+
+// OK when the translation is finite and the quaternion has unit norm within `tolerance`;
+// otherwise InvalidArgument "<what> must be finite with a unit quaternion (translation …,
+// quaternion norm …)".
+Status CheckPose(const Pose3& pose, const std::string& what, double tolerance = 1e-6);
 
 }  // namespace oasis

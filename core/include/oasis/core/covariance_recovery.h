@@ -1,0 +1,78 @@
+// CovarianceRecovery: marginal covariances of a snapshot's poses by sparse Cholesky (CHOLMOD).
+//
+// Let Λ_r be the snapshot's Λ without the rows and columns of its fixed nodes (their poses are
+// constant, so their covariance is exactly zero). Create factorizes, with CHOLMOD's default
+// fill-reducing ordering P (AMD, or METIS when that is better) and its choice of simplicial or
+// supernodal method,
+//
+//   P Λ_r Pᵀ = L Lᵀ,   so   Σ = Λ_r⁻¹ = Pᵀ L⁻ᵀ L⁻¹ P.
+//
+// With E_i the 6 columns of the identity belonging to node i:
+//   block column   Σ_{*i} = Λ_r⁻¹ E_i                    (one solve with 6 right-hand sides)
+//   joint marginal Σ_{ab} = Y_aᵀ Y_b,  Y = L⁻¹ P [E_a …]  (forward substitution only)
+// so nothing dense is 6n × 6n: a query on k nodes costs O(6k · nnz(L)) time and 6k · 6n doubles.
+// Covariances are in the snapshot's tangent convention (docs/conventions.md): (x, y, z, θx, θy,
+// θz), world frame, and a fixed node's rows and columns are zero.
+//
+// Not thread-safe: queries share CHOLMOD's workspace; use one CovarianceRecovery per thread.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "oasis/core/information_snapshot.h"
+#include "oasis/core/node_id.h"
+#include "oasis/core/pose3.h"
+#include "oasis/core/status.h"
+
+namespace oasis {
+
+class CovarianceRecovery {
+ public:
+  // Factorizes the snapshot's information. InvalidArgument for a null snapshot;
+  // FailedPrecondition "information is singular: no prior and no fixed node (gauge)" when the
+  // snapshot has no gauge; NumericalFailure "information is not positive definite at column k
+  // (node <id>)" when a pivot is not positive (e.g. a node without constraints), with k the
+  // column of Λ in the snapshot's block order. If every node is fixed, every covariance is zero.
+  static StatusOr<CovarianceRecovery> Create(std::shared_ptr<const InformationSnapshot> snapshot);
+
+  ~CovarianceRecovery();
+  CovarianceRecovery(CovarianceRecovery&&) noexcept;
+  CovarianceRecovery& operator=(CovarianceRecovery&&) noexcept;
+  CovarianceRecovery(const CovarianceRecovery&) = delete;
+  CovarianceRecovery& operator=(const CovarianceRecovery&) = delete;
+
+  const std::shared_ptr<const InformationSnapshot>& snapshot() const { return snapshot_; }
+
+  // Σ_ii, the 6 × 6 marginal covariance of a node. NotFound names an unknown node.
+  StatusOr<Matrix6d> Marginal(NodeId id) const;
+  // Σ_{*i}: the 6n × 6 block column of Σ for a node (rows in block order, zero rows for fixed
+  // nodes), from Λ_r Σ_{*i} = E_i. NotFound names an unknown node.
+  StatusOr<Eigen::MatrixXd> BlockColumn(NodeId id) const;
+  // The 6k × 6k joint covariance of `ids` in the given order (repeats allowed; an empty list gives
+  // a 0 × 0 matrix), from one multi-right-hand-side solve. NotFound names an unknown node.
+  StatusOr<Eigen::MatrixXd> JointMarginal(const std::vector<NodeId>& ids) const;
+
+  // CHOLMOD's cheap estimate of 1/cond(Λ_r), (min_j L_jj / max_j L_jj)²: values near machine
+  // epsilon mean nearly singular (e.g. a graph component the gauge does not reach). 1 if every
+  // node is fixed.
+  double ReciprocalConditionEstimate() const;
+
+ private:
+  struct Factorization;  // CHOLMOD's common workspace and factor (kept out of this header)
+
+  CovarianceRecovery(std::shared_ptr<const InformationSnapshot> snapshot,
+                     std::vector<int> reduced_block);
+
+  // The joint covariance Yᵀ Y, Y = L⁻¹ P [E_i …], of the nodes with these block indices.
+  StatusOr<Eigen::MatrixXd> JointCovariance(const std::vector<int>& indices) const;
+
+  std::shared_ptr<const InformationSnapshot> snapshot_;
+  // Node block index → its block index in Λ_r, or −1 for a fixed node.
+  std::vector<int> reduced_block_;
+  std::unique_ptr<Factorization> factorization_;  // null when every node is fixed
+};
+
+}  // namespace oasis
