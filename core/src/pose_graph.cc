@@ -249,6 +249,7 @@ StatusOr<SolveSummary> PoseGraph::Optimize(const SolveOptions& options) {
   solver_options.function_tolerance = options.function_tolerance;
   solver_options.gradient_tolerance = options.gradient_tolerance;
   solver_options.parameter_tolerance = options.parameter_tolerance;
+  solver_options.initial_trust_region_radius = options.initial_trust_region_radius;
   solver_options.num_threads = options.num_threads;
   solver_options.logging_type =
       options.log_progress ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;

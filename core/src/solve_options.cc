@@ -16,6 +16,9 @@ Status SolveOptions::Validate() const {
     message << "SolveOptions.gradient_tolerance must be in [0, 1), got " << gradient_tolerance;
   } else if (!(parameter_tolerance >= 0.0 && parameter_tolerance < 1.0)) {
     message << "SolveOptions.parameter_tolerance must be in [0, 1), got " << parameter_tolerance;
+  } else if (!(initial_trust_region_radius > 0.0 && initial_trust_region_radius <= 1e32)) {
+    message << "SolveOptions.initial_trust_region_radius must be in (0, 1e32], got "
+            << initial_trust_region_radius;
   } else if (num_threads < 1 || num_threads > 256) {
     message << "SolveOptions.num_threads must be in [1, 256], got " << num_threads;
   } else {

@@ -34,6 +34,7 @@ DEFINE_string(information, "strict",
 DEFINE_int32(max_iterations, 100, "solver iteration limit");
 DEFINE_int32(threads, 1, "solver threads");
 DEFINE_string(trust_region, "lm", "trust-region strategy: lm (Levenberg-Marquardt) or dogleg");
+DEFINE_double(initial_trust_region_radius, 1e8, "initial trust-region radius of the solver");
 DEFINE_bool(report, false, "print the solver's full report to stderr");
 
 namespace oasis {
@@ -85,6 +86,7 @@ int Run() {
   SolveOptions options;
   options.max_iterations = FLAGS_max_iterations;
   options.num_threads = FLAGS_threads;
+  options.initial_trust_region_radius = FLAGS_initial_trust_region_radius;
   if (FLAGS_trust_region == "dogleg") {
     options.trust_region = SolveOptions::TrustRegion::kDogleg;
   } else if (FLAGS_trust_region != "lm") {

@@ -21,6 +21,11 @@ struct SolveOptions {
   double parameter_tolerance = 1e-8;
   // Trust-region strategy. Default Levenberg–Marquardt.
   TrustRegion trust_region = TrustRegion::kLevenbergMarquardt;
+  // Initial trust-region radius (Levenberg–Marquardt: 1/μ of the first damping). Default 1e8
+  // (our choice; Ceres' default is 1e4), range (0, 1e32]. Starting close to Gauss–Newton halves
+  // the iterations on the public 3-D datasets, from the chordal and from the odometry guess
+  // alike (bench_backend); a rejected step shrinks the radius as usual.
+  double initial_trust_region_radius = 1e8;
   // Threads for Jacobian evaluation and the linear solver. Default 1, range [1, 256].
   int num_threads = 1;
   // Log Ceres' per-iteration progress through glog. Default false.
