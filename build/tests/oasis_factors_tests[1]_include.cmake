@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build/tests/oasis_factors_tests[1]_tests.cmake")
-  include("/work/main/build/tests/oasis_factors_tests[1]_tests.cmake")
-else()
-  add_test(oasis_factors_tests_NOT_BUILT oasis_factors_tests_NOT_BUILT)
-endif()

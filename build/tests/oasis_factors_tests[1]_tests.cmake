@@ -1,7 +1,0 @@
-add_test([=[RelativePoseFactorTest.JacobiansMatchNumericDifferentiation]=]  /work/main/build/bin/oasis_factors_tests [==[--gtest_filter=RelativePoseFactorTest.JacobiansMatchNumericDifferentiation]==] --gtest_also_run_disabled_tests)
-set_tests_properties([=[RelativePoseFactorTest.JacobiansMatchNumericDifferentiation]=]  PROPERTIES WORKING_DIRECTORY /work/main/build SKIP_REGULAR_EXPRESSION [==[\[  SKIPPED \]]==] LABELS factors)
-add_test([=[RelativePoseFactorTest.ResidualIsZeroAtTheMeasurement]=]  /work/main/build/bin/oasis_factors_tests [==[--gtest_filter=RelativePoseFactorTest.ResidualIsZeroAtTheMeasurement]==] --gtest_also_run_disabled_tests)
-set_tests_properties([=[RelativePoseFactorTest.ResidualIsZeroAtTheMeasurement]=]  PROPERTIES WORKING_DIRECTORY /work/main/build SKIP_REGULAR_EXPRESSION [==[\[  SKIPPED \]]==] LABELS factors)
-add_test([=[RelativePoseFactorTest.RefusesIndefiniteInformation]=]  /work/main/build/bin/oasis_factors_tests [==[--gtest_filter=RelativePoseFactorTest.RefusesIndefiniteInformation]==] --gtest_also_run_disabled_tests)
-set_tests_properties([=[RelativePoseFactorTest.RefusesIndefiniteInformation]=]  PROPERTIES WORKING_DIRECTORY /work/main/build SKIP_REGULAR_EXPRESSION [==[\[  SKIPPED \]]==] LABELS factors)
-set(  oasis_factors_tests_TESTS RelativePoseFactorTest.JacobiansMatchNumericDifferentiation RelativePoseFactorTest.ResidualIsZeroAtTheMeasurement RelativePoseFactorTest.RefusesIndefiniteInformation)
