@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "oasis/core/snapshot_builder.h"
+#include "oasis/factors/factor_information.h"
 #include "oasis/factors/pose3_manifold.h"
 #include "oasis/factors/pose_factor_cost_function.h"
 #include "oasis/factors/pose_prior_factor.h"
@@ -292,31 +293,21 @@ StatusOr<std::shared_ptr<const InformationSnapshot>> PoseGraph::TakeSnapshot() c
   }
   builder.set_has_gauge(has_gauge());
 
-  using RowMajorJacobian =
-      Eigen::Matrix<double, PoseFactor::kMaxResidualDimension, kPoseTangentSize, Eigen::RowMajor>;
-  std::array<RowMajorJacobian, 2> jacobians;
-  std::array<double*, 2> jacobian_pointers{jacobians[0].data(), jacobians[1].data()};
-  std::array<double, PoseFactor::kMaxResidualDimension> residual;
+  FactorInformation information;
   for (int f = 0; f < num_factors(); ++f) {
     const FactorRecord& record = impl_->factors[f];
     const std::array<Pose3, 2> poses = impl_->FactorPoses(f);
     const std::array<const Pose3*, 2> pointers{&poses[0], &poses[1]};
-    if (!record.factor->Evaluate(pointers.data(), residual.data(), jacobian_pointers.data())) {
+    const RobustLoss& loss = record.loss;
+    if (!ComputeFactorInformation(
+            *record.factor, pointers.data(), [&loss](double s) { return loss.Weight(s); },
+            &information)) {
       return impl_->FactorError(f);
     }
-    const int rows = record.factor->residual_dimension();
-    const double s = Eigen::Map<const Eigen::VectorXd>(residual.data(), rows).squaredNorm();
-    const double weight = record.loss.Weight(s);
-    // The factor wrote `rows` rows of 6 contiguously at the start of each buffer.
-    const int num_poses = record.factor->num_poses();
-    for (int k = 0; k < num_poses; ++k) {
-      const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>> J_k(
-          jacobians[k].data(), rows, 6);
-      for (int l = k; l < num_poses; ++l) {
-        const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>> J_l(
-            jacobians[l].data(), rows, 6);
-        const Matrix6d block = weight * J_k.transpose() * J_l;
-        OASIS_RETURN_IF_ERROR(builder.AddInformationBlock(record.nodes[k], record.nodes[l], block));
+    for (int k = 0; k < information.num_poses; ++k) {
+      for (int l = k; l < information.num_poses; ++l) {
+        OASIS_RETURN_IF_ERROR(builder.AddInformationBlock(record.nodes[k], record.nodes[l],
+                                                          information.blocks[k][l]));
       }
     }
   }

@@ -1,6 +1,9 @@
 #include "oasis/core/tum_io.h"
 
+#include <array>
+#include <charconv>
 #include <cmath>
+#include <fstream>
 #include <ostream>
 #include <sstream>
 
@@ -45,6 +48,42 @@ Status WriteTumTrajectoryFile(const std::string& path,
   std::ostringstream text;
   OASIS_RETURN_IF_ERROR(WriteTumTrajectory(text, stamped_poses).WithContext(path));
   return WriteFileAtomically(path, text.str());
+}
+
+StatusOr<std::vector<std::pair<double, Pose3>>> ReadTumTrajectoryFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return NotFoundError(path + ": cannot open");
+  std::vector<std::pair<double, Pose3>> stamped;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream fields(line);
+    std::string first;
+    if (!(fields >> first) || first[0] == '#') continue;
+    std::array<double, 8> values;
+    std::istringstream all(line);
+    int count = 0;
+    for (std::string token; all >> token; ++count) {
+      double value = 0.0;
+      const auto parsed = std::from_chars(token.data(), token.data() + token.size(), value);
+      if (count >= 8 || parsed.ec != std::errc() || parsed.ptr != token.data() + token.size() ||
+          !std::isfinite(value)) {
+        return InvalidArgumentError(path + ": line " + std::to_string(number) +
+                                    ": expected 8 finite numbers (time x y z qx qy qz qw), got '" +
+                                    line + "'");
+      }
+      values[count] = value;
+    }
+    if (count != 8) {
+      return InvalidArgumentError(path + ": line " + std::to_string(number) + ": expected 8 numbers, got " +
+                                  std::to_string(count));
+    }
+    Pose3 pose = Pose3::FromParameters(values.data() + 1);
+    const Status valid = CheckPose(pose, "pose", 1e-3);
+    if (!valid.ok()) return valid.WithContext(path + ": line " + std::to_string(number));
+    pose.rotation.normalize();
+    stamped.emplace_back(values[0], pose);
+  }
+  return stamped;
 }
 
 }  // namespace oasis

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "oasis/core/atomic_file.h"
@@ -35,6 +36,9 @@ DEFINE_int32(max_iterations, 100, "solver iteration limit");
 DEFINE_int32(threads, 1, "solver threads");
 DEFINE_string(trust_region, "lm", "trust-region strategy: lm (Levenberg-Marquardt) or dogleg");
 DEFINE_double(initial_trust_region_radius, 1e8, "initial trust-region radius of the solver");
+DEFINE_string(ground_truth, "",
+              "TUM trajectory of the true poses, one per vertex in file order: prints the "
+              "position RMSE of the initial and the optimized estimate");
 DEFINE_bool(report, false, "print the solver's full report to stderr");
 
 namespace oasis {
@@ -49,7 +53,8 @@ int Fail(int code, const Status& status) {
 }
 
 std::string SummaryJson(const SolveSummary& summary, InitializationMethod init,
-                        double init_seconds, double total_seconds) {
+                        double init_seconds, double total_seconds, double initial_rmse,
+                        double final_rmse) {
   JsonWriter json;
   json.BeginObject()
       .Key("num_nodes").Int(summary.num_nodes)
@@ -61,9 +66,22 @@ std::string SummaryJson(const SolveSummary& summary, InitializationMethod init,
       .Key("termination").String(summary.termination)
       .Key("init_seconds").Double(init_seconds)
       .Key("solve_seconds").Double(summary.solve_seconds)
-      .Key("total_seconds").Double(total_seconds)
-      .EndObject();
+      .Key("total_seconds").Double(total_seconds);
+  if (std::isfinite(final_rmse)) {
+    json.Key("initial_position_rmse").Double(initial_rmse).Key("final_position_rmse").Double(final_rmse);
+  }
+  json.EndObject();
   return json.str() + "\n";
+}
+
+// Root-mean-square position error of the graph's estimate against `truth` (same order).
+double PositionRmse(const PoseGraph& graph, const std::vector<std::pair<double, Pose3>>& truth) {
+  double sum = 0.0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    sum += (graph.Estimate(graph.node_ids()[i])->translation - truth[i].second.translation)
+               .squaredNorm();
+  }
+  return std::sqrt(sum / truth.size());
 }
 
 std::vector<std::pair<double, Pose3>> Trajectory(const PoseGraph& graph) {
@@ -107,6 +125,20 @@ int Run() {
   auto graph = PoseGraphFromG2o(*g2o);
   if (!graph.ok()) return Fail(kExitBadInput, graph.status().WithContext(FLAGS_input));
 
+  std::vector<std::pair<double, Pose3>> truth;
+  if (!FLAGS_ground_truth.empty()) {
+    auto read = ReadTumTrajectoryFile(FLAGS_ground_truth);
+    if (!read.ok()) return Fail(kExitBadInput, read.status());
+    if (static_cast<int>(read->size()) != graph->num_nodes()) {
+      return Fail(kExitBadInput, InvalidArgumentError(
+                                     "--ground_truth has " + std::to_string(read->size()) +
+                                     " poses for " + std::to_string(graph->num_nodes()) + " vertices"));
+    }
+    truth = std::move(read).value();
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double initial_rmse = truth.empty() ? nan : PositionRmse(*graph, truth);
+
   const auto init_start = std::chrono::steady_clock::now();
   auto initialized = Initialize(*init, &graph.value());
   if (!initialized.ok()) return Fail(kExitSolverFailure, initialized.status());
@@ -135,9 +167,15 @@ int Run() {
               FLAGS_input.c_str(), summary->num_nodes, summary->num_factors, ToString(*init),
               summary->initial_cost, summary->final_cost, summary->iterations,
               summary->termination.c_str(), summary->solve_seconds, total_seconds);
+  const double final_rmse = truth.empty() ? nan : PositionRmse(*graph, truth);
+  if (!truth.empty()) {
+    std::printf("position RMSE against the ground truth: initial %.4f m, optimized %.4f m\n",
+                initial_rmse, final_rmse);
+  }
   if (!FLAGS_json.empty()) {
     const Status written = WriteFileAtomically(
-        FLAGS_json, SummaryJson(*summary, *init, init_seconds, total_seconds));
+        FLAGS_json,
+        SummaryJson(*summary, *init, init_seconds, total_seconds, initial_rmse, final_rmse));
     if (!written.ok()) return Fail(kExitBadInput, written);
   }
   return 0;

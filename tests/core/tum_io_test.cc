@@ -95,5 +95,32 @@ TEST(TumIoTest, FailedWriteLeavesNoFile) {
   EXPECT_FALSE(fs::exists(missing_dir));
 }
 
+TEST(TumIoTest, ReadsBackWhatItWrote) {
+  const std::string path = TempPath("read_back.txt");
+  const StampedPoses poses = RandomTrajectory();
+  ASSERT_TRUE(WriteTumTrajectoryFile(path, poses).ok());
+  auto read = ReadTumTrajectoryFile(path);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  ASSERT_EQ(read->size(), poses.size());
+  for (size_t i = 0; i < poses.size(); ++i) {
+    EXPECT_EQ((*read)[i].first, poses[i].first);
+    EXPECT_LT((*read)[i].second.Minus(poses[i].second).norm(), 1e-15);
+  }
+  fs::remove(path);
+}
+
+TEST(TumIoTest, ReadRefusesABadLineNamingIt) {
+  const std::string path = TempPath("bad_read.txt");
+  { std::ofstream(path) << "# header\n0 0 0 0 0 0 0 1\n1 0 0 0 0 0 nan 1\n"; }
+  auto read = ReadTumTrajectoryFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.status().message().find("line 3"), std::string::npos) << read.status().message();
+  { std::ofstream(path) << "0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0\n"; }
+  read = ReadTumTrajectoryFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.status().message().find("line 2"), std::string::npos) << read.status().message();
+  fs::remove(path);
+}
+
 }  // namespace
 }  // namespace oasis

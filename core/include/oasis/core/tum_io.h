@@ -24,4 +24,9 @@ Status WriteTumTrajectory(std::ostream& out,
 Status WriteTumTrajectoryFile(const std::string& path,
                               const std::vector<std::pair<double, Pose3>>& stamped_poses);
 
+// Reads a TUM trajectory: blank lines and lines starting with '#' are skipped; any other line
+// must hold 8 finite numbers with a unit quaternion (within 1e-3, then normalized). Errors name
+// the line ("line 12: ..."); nothing partial is returned.
+StatusOr<std::vector<std::pair<double, Pose3>>> ReadTumTrajectoryFile(const std::string& path);
+
 }  // namespace oasis

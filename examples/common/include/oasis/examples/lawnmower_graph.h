@@ -22,7 +22,7 @@ struct LawnmowerGraphOptions {
   double depth = -5.0;              // world z, metres
   double odometry_sigma_translation = 0.02;  // metres per keyframe, > 0
   double odometry_sigma_rotation = 0.005;    // radians per keyframe, > 0
-  double closure_radius = 1.0;      // metres; 0 disables loop closures
+  double closure_radius = 2.2;      // metres (> trackline_spacing to link tracklines); 0: none
   int closure_stride = 4;           // keep every n-th candidate closure, ≥ 1
   double closure_sigma_translation = 0.05;
   double closure_sigma_rotation = 0.01;
