@@ -37,6 +37,8 @@ include(OasisTargets)
 
 add_subdirectory(core)
 add_subdirectory(factors)
+add_subdirectory(planning)
+add_subdirectory(plugins)
 if(OASIS_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -8,4 +8,8 @@ oasis_add_library(NAME examples_common INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/c
   PUBLIC_DEPS oasis::core)
 
 add_subdirectory(optimize)
+add_subdirectory(custom_plugin)
+if(TARGET oasis::planning)
+  add_subdirectory(plan)
+endif()
 install(DIRECTORY common/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,7 +1,6 @@
 // The oasis_optimize program end to end: exit codes, messages and that a refused input writes
 // nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
@@ -9,48 +8,26 @@
 #include <sstream>
 #include <string>
 
+#include "testing/program.h"
 #include "testing/shared_data.h"
 
 namespace oasis {
 namespace {
 
-struct ProgramRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using testing::FileExists;
+using testing::JsonNumber;
+using testing::ProgramRun;
 
 ProgramRun RunOptimize(const std::string& arguments) {
-  const std::string command =
-      std::string(OASIS_BINARY_DIR) + "/bin/oasis_optimize " + arguments + " 2>&1";
-  ProgramRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  while (fgets(buffer, sizeof(buffer), pipe) != nullptr) run.output += buffer;
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return testing::RunProgram("oasis_optimize", arguments);
 }
-
-// The number after "key": in a flat JSON text (NaN if absent).
-double JsonNumber(const std::string& json, const std::string& key) {
-  const size_t at = json.find("\"" + key + "\": ");
-  if (at == std::string::npos) return std::nan("");
-  return std::stod(json.substr(at + key.size() + 4));
-}
-
-bool Exists(const std::string& path) { return std::ifstream(path).good(); }
 
 std::string ScratchFile(const std::string& name) {
-  const std::string path = std::string(OASIS_BINARY_DIR) + "/oasis_optimize_test_" + name;
-  std::remove(path.c_str());
-  return path;
+  return testing::ScratchFile("oasis_optimize_test_", name);
 }
 
 std::string WriteFile(const std::string& name, const std::string& contents) {
-  const std::string path = ScratchFile(name);
-  std::ofstream(path) << contents;
-  return path;
+  return testing::WriteScratchFile("oasis_optimize_test_", name, contents);
 }
 
 TEST(OasisOptimizeTest, RefusesAMalformedFileWithTheLineAndWritesNothing) {
@@ -63,8 +40,8 @@ TEST(OasisOptimizeTest, RefusesAMalformedFileWithTheLineAndWritesNothing) {
   const ProgramRun run = RunOptimize("--input=" + input + " --output=" + output + " --json=" + json);
   EXPECT_EQ(run.exit_code, 1) << run.output;
   EXPECT_NE(run.output.find("line 3"), std::string::npos) << run.output;
-  EXPECT_FALSE(Exists(output));
-  EXPECT_FALSE(Exists(json));
+  EXPECT_FALSE(FileExists(output));
+  EXPECT_FALSE(FileExists(json));
 }
 
 TEST(OasisOptimizeTest, RefusesMissingInputAndUnknownOptions) {
@@ -86,8 +63,8 @@ TEST(OasisOptimizeTest, OptimizesAndWritesEveryOutput) {
                               " --json=" + json);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("CONVERGENCE"), std::string::npos) << run.output;
-  ASSERT_TRUE(Exists(output));
-  ASSERT_TRUE(Exists(tum));
+  ASSERT_TRUE(FileExists(output));
+  ASSERT_TRUE(FileExists(tum));
   std::stringstream summary;
   summary << std::ifstream(json).rdbuf();
   for (const char* key : {"\"num_nodes\": 9", "\"num_edges\": 11", "\"initial_cost\"",
@@ -112,12 +89,12 @@ TEST(OasisOptimizeTest, CubicleNeedsExplicitRepair) {
   EXPECT_EQ(strict.exit_code, 1) << strict.output;
   EXPECT_NE(strict.output.find("5021"), std::string::npos) << strict.output;
   EXPECT_NE(strict.output.find("line "), std::string::npos) << strict.output;
-  EXPECT_FALSE(Exists(output));
+  EXPECT_FALSE(FileExists(output));
   const ProgramRun repaired =
       RunOptimize("--input=" + input + " --information=repair --max_iterations=3 --output=" + output);
   EXPECT_EQ(repaired.exit_code, 0) << repaired.output;
   EXPECT_NE(repaired.output.find("repaired 5021"), std::string::npos) << repaired.output;
-  EXPECT_TRUE(Exists(output));
+  EXPECT_TRUE(FileExists(output));
 }
 
 }  // namespace

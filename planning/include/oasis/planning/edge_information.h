@@ -1,0 +1,74 @@
+// EdgeInformation: the delta information Λ_edge of one roadmap edge, computed once when the edge is
+// made (METHOD §6) and added to every candidate path that traverses it.
+//
+// An edge from pose x_0 (its tail: the previous pose of whatever path traverses it) to x_m runs
+// through virtual poses x_1 … x_m spaced at most `spacing` apart (positions interpolated
+// linearly, rotations by slerp). Its information is the sum, at the mean poses (maximum-likelihood
+// measurements: the mean does not move), of
+//   odometry   x_{k−1} → x_k : RelativePoseFactor with the problem's odometry information scaled
+//                              to the step length                               (Λ_odo)
+//   depth, attitude at x_k   : when the problem gives them
+//   registration x_k ↔ t     : CameraRegistrationFactor to each proposed keyframe t, times its
+//                              success probability P_L                          (Λ_cam)
+// — the same factors, and the same Jacobians, the backend optimizes with.
+#pragma once
+
+#include <vector>
+
+#include "oasis/core/pose3.h"
+#include "oasis/core/status.h"
+#include "oasis/planning/link_proposal.h"
+#include "oasis/planning/planning_problem.h"
+
+namespace oasis {
+
+// A pose an information block refers to: a snapshot keyframe (by block index) or a pose of the
+// edge (0 = the tail x_0, k = x_k).
+struct PoseReference {
+  enum class Kind { kKeyframe, kEdgePose };
+  Kind kind = Kind::kEdgePose;
+  int index = 0;
+
+  static PoseReference Keyframe(int index) { return {Kind::kKeyframe, index}; }
+  static PoseReference EdgePose(int index) { return {Kind::kEdgePose, index}; }
+  bool operator==(const PoseReference& other) const {
+    return kind == other.kind && index == other.index;
+  }
+  bool operator<(const PoseReference& other) const {
+    return kind != other.kind ? kind < other.kind : index < other.index;
+  }
+};
+
+// Λ(row, col) += block; an off-diagonal block stands for itself and its transpose at (col, row).
+struct InformationBlock {
+  PoseReference row;
+  PoseReference col;
+  Matrix6d block;
+};
+
+struct ExpectedLink {
+  int edge_pose = 0;     // k of x_k
+  ProposedLink link;
+};
+
+struct EdgeInformation {
+  std::vector<Pose3> poses;  // x_1 … x_m
+  double length = 0.0;       // metres
+  std::vector<InformationBlock> blocks;
+  std::vector<ExpectedLink> links;
+
+  int num_poses() const { return static_cast<int>(poses.size()); }
+  // Σ P_L over the edge's expected registrations.
+  double expected_registrations() const;
+};
+
+// The edge from `tail` to `head`. InvalidArgument when they coincide or spacing ≤ 0; errors of
+// the link proposer or the factors are passed on.
+StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3& head,
+                                                 double spacing, const PlanningProblem& problem,
+                                                 const LinkProposer& proposer);
+
+// The interpolated poses x_1 … x_m from tail to head, at most `spacing` apart.
+std::vector<Pose3> InterpolatePoses(const Pose3& tail, const Pose3& head, double spacing);
+
+}  // namespace oasis

@@ -1,0 +1,28 @@
+// What a planning event did (the paper's Table 3 columns, plus the roadmap's size).
+#pragma once
+
+#include <string>
+
+namespace oasis {
+
+enum class PlanAction { kExplore, kRevisit };
+const char* ToString(PlanAction action);  // "explore" / "revisit"
+
+struct PlannerStats {
+  long long candidates_propagated = 0;  // PropagatePath calls
+  long long candidates_processed = 0;   // queue pops
+  int iterations = 0;                   // sampling iterations
+  int vertices = 0;
+  int edges = 0;
+  double total_seconds = 0.0;           // steady clock, the whole event
+  double seconds_to_best = 0.0;         // until the selected path was found
+  PlanAction action = PlanAction::kExplore;
+  double predicted_uncertainty = 0.0;   // U at the end of the selected path
+  double predicted_length = 0.0;        // metres, the selected path
+
+  // "revisit: U 3.1e-05 over 12.5 m; 812 propagated, 640 processed, 40 iterations, 0.84 s
+  // (best after 0.31 s)".
+  std::string ToString() const;
+};
+
+}  // namespace oasis

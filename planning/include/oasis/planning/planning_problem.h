@@ -1,0 +1,67 @@
+// PlanningProblem: everything one planning event needs — the SLAM state (an information snapshot),
+// where the robot is and where its nominal policy goes next, the saliency and registration models,
+// and the noise models the virtual measurements are given (METHOD §5–6).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "oasis/core/information_snapshot.h"
+#include "oasis/core/node_id.h"
+#include "oasis/core/pose3.h"
+#include "oasis/core/status.h"
+
+namespace oasis {
+
+class SaliencyGp;
+class LinkModel;
+
+// The surveyed area: a rectangle origin + a·axis_u + b·axis_v, a ∈ [0, length_u], b ∈ [0, length_v]
+// (seafloor: a horizontal rectangle at the survey depth; hull: a vertical one along the hull).
+struct SurveyRegion {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis_u = Eigen::Vector3d::UnitX();  // unit, along-track
+  Eigen::Vector3d axis_v = Eigen::Vector3d::UnitY();  // unit, cross-track, orthogonal to axis_u
+  double length_u = 10.0;                             // metres, > 0
+  double length_v = 10.0;                             // metres, > 0
+
+  Status Validate() const;
+  // The point at region coordinates (a, b).
+  Eigen::Vector3d PointAt(double a, double b) const { return origin + a * axis_u + b * axis_v; }
+  // Region coordinates (a, b) of the projection of `point` onto the region's plane.
+  Eigen::Vector2d CoordinatesOf(const Eigen::Vector3d& point) const;
+  bool Contains(const Eigen::Vector3d& point, double tolerance = 1e-9) const;
+};
+
+struct PlanningProblem {
+  std::shared_ptr<const InformationSnapshot> snapshot;  // must have a gauge
+  NodeId current_node = 0;                              // the robot's latest keyframe
+  // Poses the nominal policy reaches next, in order (≥ 1): the look-ahead chain.
+  std::vector<Pose3> lookahead;
+  SurveyRegion region;
+
+  std::shared_ptr<const SaliencyGp> saliency;  // predicts S_L at virtual poses
+  std::shared_ptr<const LinkModel> link_model;  // registration success g and P_L
+
+  Pose3 T_v_c;  // camera in vehicle (the extrinsic)
+  // A past keyframe can register with a virtual pose when their positions are closer than this
+  // (in the region's plane), metres, > 0.
+  double footprint_radius = 1.0;
+  // Information of one odometry step of keyframe_spacing metres (order x y z θx θy θz); a step of
+  // s metres gets keyframe_spacing/s times it (noise variance grows with distance).
+  Matrix6d odometry_information = Matrix6d::Identity();
+  // Information of a 5-DOF registration (azimuth, elevation, rotation).
+  Eigen::Matrix<double, 5, 5> registration_information = Eigen::Matrix<double, 5, 5>::Identity();
+  // Depth and attitude (roll, pitch) information at every virtual pose, as the robot will have
+  // them there; 0 leaves them out.
+  double depth_information = 0.0;
+  Eigen::Matrix2d attitude_information = Eigen::Matrix2d::Zero();
+
+  // Names the first invalid field: missing snapshot/models, no gauge, current node not in the
+  // snapshot, empty look-ahead, non-finite poses, invalid region or noise models.
+  Status Validate() const;
+};
+
+}  // namespace oasis

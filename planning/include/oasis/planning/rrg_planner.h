@@ -1,0 +1,147 @@
+// RrgPlanner: the opportunistic sampling-based active SLAM planner (METHOD §5–6, Algorithm 1).
+//
+// A planning event grows a rapidly-exploring random graph over the survey region from the
+// current pose; every edge's delta information is computed once when the edge is made; candidate
+// paths propagate through the graph as a tree (PropagatePath: Λ' = Λ_P + Λ_e, d' = d_P + d_e and
+// the terminating pose's uncertainty U'), pruned by the rules of METHOD §6. Cost
+//     C(P) = α U(P)/U_upper + (1 − α) d(P)/d_upper.
+// Selection is two-step and opportunistic: among the candidates that end at the last look-ahead
+// pose, take the lowest cost (preferring U ≤ U_upper); revisit only if that beats continuing to
+// explore along the look-ahead chain.
+//
+// Contract (OMPL's): Setup(problem), then Solve(termination) — anytime, polled once per
+// iteration; a time budget that runs out gives the best plan so far with status kTimeout. Solve
+// may be called again to continue; Clear() forgets the event. The same seed and iteration budget
+// give the same plan.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "oasis/core/covariance_recovery.h"
+#include "oasis/core/status.h"
+#include "oasis/planning/candidate_tree.h"
+#include "oasis/planning/link_proposal.h"
+#include "oasis/planning/path_evaluator.h"
+#include "oasis/planning/planner_stats.h"
+#include "oasis/planning/planning_problem.h"
+#include "oasis/planning/roadmap.h"
+#include "oasis/planning/termination_condition.h"
+
+namespace oasis {
+
+struct RrgPlannerOptions {
+  // Weight of uncertainty against revisit distance in C(P), [0, 1]. Default 0.9.
+  double alpha = 0.9;
+  // U_upper, the uncertainty to hold while exploring, in U's units (m-rad for D-optimality),
+  // > 0. Default 1e-2.
+  double uncertainty_threshold = 1e-2;
+  // d_upper, the longest revisit allowed, metres, > 0. Default 40.
+  double max_revisit_distance = 40.0;
+  // β, candidates kept per vertex, ≥ 1. Default 20.
+  int max_candidates_per_vertex = 20;
+  // η, the longest edge made by steering toward a sample, metres, > 0. Default 2.
+  double max_edge_length = 2.0;
+  // RRG connection radius, metres, ≥ max_edge_length. Default 3.
+  double near_radius = 3.0;
+  // Δd, the spacing of virtual poses along edges (the keyframe spacing), metres, > 0. Default 0.5.
+  double pose_spacing = 0.5;
+  // n_plink, registrations proposed per virtual pose, ≥ 0. Default 2.
+  int max_links_per_pose = 2;
+  // Proposed registrations less likely to succeed than this are not counted (our choice: the
+  // expected information P_L·Λ of many hopeless registrations on featureless images would
+  // otherwise add up to that of a real loop closure). [0, 1]. Default 0.1.
+  double min_link_probability = 0.1;
+  UtilityCriterion utility = UtilityCriterion::kDeterminant;
+  // Pruning rules (METHOD §6); a candidate that only travelled the look-ahead chain is never pruned.
+  bool prune_dominated = true;   // drop P' if another candidate at its vertex has U ≤ and d ≤
+  bool prune_by_cost_bound = true;  // drop P' if (1 − α) d/d_upper alone exceeds exploring's cost
+  // Seed of the sampler.
+  std::uint32_t seed = 1;
+
+  // InvalidArgument naming the first invalid field and its value.
+  Status Validate() const;
+};
+
+enum class PlannerStatus {
+  kIterationsDone,  // the iteration budget was spent
+  kTimeout,         // the time budget ran out: the best plan so far
+  kStopped,         // the external stop flag was raised: the best plan so far
+};
+const char* ToString(PlannerStatus status);
+
+struct PlanResult {
+  PlannerStatus status = PlannerStatus::kIterationsDone;
+  PlanAction action = PlanAction::kExplore;
+  // The selected path's poses after the current pose, to the last look-ahead pose.
+  std::vector<Pose3> path;
+  // Its off-policy part (empty when exploring): the revisit, ending back at the current pose.
+  std::vector<Pose3> revisit_path;
+  double predicted_uncertainty = 0.0;  // U at the end of the selected path
+  double predicted_cost = 0.0;
+  double predicted_length = 0.0;       // metres, the selected path
+  double revisit_distance = 0.0;       // d(P)
+  double explore_uncertainty = 0.0;    // U and C of continuing to explore
+  double explore_cost = 0.0;
+  double expected_registrations = 0.0; // Σ P_L along the selected path
+  PlannerStats stats;
+};
+
+class RrgPlanner {
+ public:
+  explicit RrgPlanner(RrgPlannerOptions options = {});
+
+  // Validates the options and the problem (errors name the field) and prepares the event:
+  // factorizes the snapshot once for the link proposer. Replaces any earlier event.
+  Status Setup(PlanningProblem problem);
+  // FailedPrecondition before Setup; InvalidArgument for an invalid termination condition.
+  StatusOr<PlanResult> Solve(const TerminationCondition& condition);
+  // Forgets the event (Setup is needed again).
+  void Clear();
+
+  bool is_set_up() const { return problem_ != nullptr; }
+  const RrgPlannerOptions& options() const { return options_; }
+  const Roadmap& roadmap() const { return roadmap_; }
+  const CandidateTree& candidates() const { return candidates_; }
+
+ private:
+  struct QueueItem {
+    int candidate;
+    int edge;  // −1: every edge out of the candidate's vertex
+  };
+
+  Status Initialize();
+  Status Iterate();
+  Status Connect(int from, int to, bool on_chain);
+  Status ProcessQueue();
+  Status Propagate(int candidate, int edge);
+  bool AdmitAtVertex(int candidate);
+  double Cost(double uncertainty, double revisit_distance) const;
+  void UpdateBest(int candidate);
+  PlanResult MakeResult(PlannerStatus status) const;
+  double ElapsedSeconds() const;
+
+  RrgPlannerOptions options_;
+  std::unique_ptr<PlanningProblem> problem_;
+  std::unique_ptr<CovarianceRecovery> covariance_;
+  std::unique_ptr<LinkProposer> proposer_;
+  std::unique_ptr<PathEvaluator> evaluator_;
+  std::mt19937 rng_;
+
+  Roadmap roadmap_;
+  CandidateTree candidates_;
+  std::deque<QueueItem> queue_;
+  bool initialized_ = false;
+  int goal_vertex_ = -1;         // the last look-ahead vertex
+  int explore_candidate_ = -1;   // the chain-only candidate at the goal
+  int best_candidate_ = -1;      // the best revisit candidate at the goal so far
+  double max_cost_ = 0.0;        // ComputeMaxCost: exploring's cost
+  PlannerStats stats_;
+  TerminationCondition::Clock::time_point solve_start_;
+  double seconds_before_solve_ = 0.0;  // time spent in earlier Solve calls of this event
+};
+
+}  // namespace oasis

@@ -1,0 +1,139 @@
+#include "oasis/planning/edge_information.h"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "oasis/factors/attitude_factor.h"
+#include "oasis/factors/camera_registration_factor.h"
+#include "oasis/factors/depth_factor.h"
+#include "oasis/factors/factor_information.h"
+#include "oasis/factors/relative_pose_factor.h"
+
+namespace oasis {
+namespace {
+
+// Sums information blocks by pose pair, (a, b) with a ≤ b.
+class BlockAccumulator {
+ public:
+  // Adds the factor's w·JᵀJ on `references` (one per factor pose).
+  Status Add(const PoseFactor& factor, const std::vector<PoseReference>& references,
+             const std::vector<const Pose3*>& poses, double weight) {
+    FactorInformation information;
+    if (!ComputeFactorInformation(factor, poses.data(), weight, &information)) {
+      return NumericalFailureError(std::string(factor.type_name()) +
+                                   " factor cannot be evaluated on a planned edge");
+    }
+    for (int k = 0; k < information.num_poses; ++k) {
+      for (int l = 0; l < information.num_poses; ++l) {
+        if (references[l] < references[k]) continue;
+        if (k != l && references[k] == references[l]) continue;  // not on one pose twice
+        Matrix6d& sum = Block(references[k], references[l]);
+        sum += information.blocks[k][l];
+      }
+    }
+    return Status::Ok();
+  }
+
+  std::vector<InformationBlock> Blocks() const {
+    std::vector<InformationBlock> blocks;
+    for (const auto& [key, block] : blocks_) blocks.push_back({key.first, key.second, block});
+    return blocks;
+  }
+
+ private:
+  Matrix6d& Block(const PoseReference& a, const PoseReference& b) {
+    auto [it, inserted] = blocks_.try_emplace({a, b}, Matrix6d::Zero());
+    return it->second;
+  }
+
+  std::map<std::pair<PoseReference, PoseReference>, Matrix6d> blocks_;
+};
+
+// Roll and pitch (ZYX Euler) of a rotation.
+Eigen::Vector2d RollPitch(const Eigen::Quaterniond& rotation) {
+  const Eigen::Matrix3d R = rotation.toRotationMatrix();
+  return Eigen::Vector2d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)));
+}
+
+}  // namespace
+
+double EdgeInformation::expected_registrations() const {
+  double sum = 0.0;
+  for (const ExpectedLink& link : links) sum += link.link.probability;
+  return sum;
+}
+
+std::vector<Pose3> InterpolatePoses(const Pose3& tail, const Pose3& head, double spacing) {
+  const double length = (head.translation - tail.translation).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
+  std::vector<Pose3> poses;
+  for (int k = 1; k <= steps; ++k) {
+    const double s = static_cast<double>(k) / steps;
+    poses.emplace_back(tail.translation + s * (head.translation - tail.translation),
+                       tail.rotation.slerp(s, head.rotation).normalized());
+  }
+  poses.back() = head;
+  return poses;
+}
+
+StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3& head,
+                                                 double spacing, const PlanningProblem& problem,
+                                                 const LinkProposer& proposer) {
+  const double length = (head.translation - tail.translation).norm();
+  if (!(spacing > 0.0) || !(length > 1e-9)) {
+    std::ostringstream message;
+    message << "edge needs distinct end poses and a positive spacing (length " << length
+            << ", spacing " << spacing << ")";
+    return InvalidArgumentError(message.str());
+  }
+  EdgeInformation edge;
+  edge.poses = InterpolatePoses(tail, head, spacing);
+  edge.length = length;
+  BlockAccumulator blocks;
+  for (int k = 1; k <= edge.num_poses(); ++k) {
+    const Pose3& previous = k == 1 ? tail : edge.poses[k - 2];
+    const Pose3& pose = edge.poses[k - 1];
+    const PoseReference here = PoseReference::EdgePose(k);
+
+    const double step = (pose.translation - previous.translation).norm();
+    OASIS_ASSIGN_OR_RETURN(
+        const RelativePoseFactor odometry,
+        RelativePoseFactor::Create(previous.Inverse() * pose,
+                                   problem.odometry_information * (spacing / std::max(step, 1e-9))));
+    OASIS_RETURN_IF_ERROR(
+        blocks.Add(odometry, {PoseReference::EdgePose(k - 1), here}, {&previous, &pose}, 1.0));
+
+    if (problem.depth_information > 0.0) {
+      OASIS_ASSIGN_OR_RETURN(const DepthFactor depth,
+                             DepthFactor::Create(pose.translation.z(), problem.depth_information));
+      OASIS_RETURN_IF_ERROR(blocks.Add(depth, {here}, {&pose}, 1.0));
+    }
+    if (!problem.attitude_information.isZero(0.0)) {
+      const Eigen::Vector2d roll_pitch = RollPitch(pose.rotation);
+      OASIS_ASSIGN_OR_RETURN(
+          const AttitudeFactor attitude,
+          AttitudeFactor::Create(roll_pitch.x(), roll_pitch.y(), problem.attitude_information));
+      OASIS_RETURN_IF_ERROR(blocks.Add(attitude, {here}, {&pose}, 1.0));
+    }
+
+    OASIS_ASSIGN_OR_RETURN(const std::vector<ProposedLink> links, proposer.Propose(pose));
+    for (const ProposedLink& link : links) {
+      const Pose3& target = problem.snapshot->mean(link.target_index);
+      OASIS_ASSIGN_OR_RETURN(const CameraRegistrationMeasurement measurement,
+                             CameraRegistrationFactor::Predict(target, pose, problem.T_v_c));
+      OASIS_ASSIGN_OR_RETURN(
+          const CameraRegistrationFactor registration,
+          CameraRegistrationFactor::Create(measurement, problem.registration_information,
+                                           problem.T_v_c));
+      OASIS_RETURN_IF_ERROR(blocks.Add(registration,
+                                       {PoseReference::Keyframe(link.target_index), here},
+                                       {&target, &pose}, link.probability));
+      edge.links.push_back({k, link});
+    }
+  }
+  edge.blocks = blocks.Blocks();
+  return edge;
+}
+
+}  // namespace oasis

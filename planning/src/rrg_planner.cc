@@ -1,0 +1,339 @@
+#include "oasis/planning/rrg_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace oasis {
+
+Status RrgPlannerOptions::Validate() const {
+  std::ostringstream message;
+  message << "RrgPlannerOptions.";
+  auto invalid = [&](const char* field, double value, const char* range) {
+    message << field << " must be " << range << ", got " << value;
+    return InvalidArgumentError(message.str());
+  };
+  if (!(alpha >= 0.0 && alpha <= 1.0)) return invalid("alpha", alpha, "in [0, 1]");
+  if (!(uncertainty_threshold > 0.0 && std::isfinite(uncertainty_threshold))) {
+    return invalid("uncertainty_threshold", uncertainty_threshold, "positive");
+  }
+  if (!(max_revisit_distance > 0.0 && std::isfinite(max_revisit_distance))) {
+    return invalid("max_revisit_distance", max_revisit_distance, "positive");
+  }
+  if (max_candidates_per_vertex < 1) {
+    return invalid("max_candidates_per_vertex", max_candidates_per_vertex, ">= 1");
+  }
+  if (!(max_edge_length > 0.0 && std::isfinite(max_edge_length))) {
+    return invalid("max_edge_length", max_edge_length, "positive");
+  }
+  if (!(near_radius >= max_edge_length && std::isfinite(near_radius))) {
+    return invalid("near_radius", near_radius, ">= max_edge_length");
+  }
+  if (!(pose_spacing > 0.0 && std::isfinite(pose_spacing))) {
+    return invalid("pose_spacing", pose_spacing, "positive");
+  }
+  if (max_links_per_pose < 0) return invalid("max_links_per_pose", max_links_per_pose, ">= 0");
+  if (!(min_link_probability >= 0.0 && min_link_probability <= 1.0)) {
+    return invalid("min_link_probability", min_link_probability, "in [0, 1]");
+  }
+  return Status::Ok();
+}
+
+const char* ToString(PlannerStatus status) {
+  switch (status) {
+    case PlannerStatus::kIterationsDone: return "iterations done";
+    case PlannerStatus::kTimeout: return "timeout";
+    case PlannerStatus::kStopped: return "stopped";
+  }
+  return "unknown";
+}
+
+RrgPlanner::RrgPlanner(RrgPlannerOptions options) : options_(options), rng_(options.seed) {}
+
+void RrgPlanner::Clear() {
+  problem_.reset();
+  proposer_.reset();
+  covariance_.reset();
+  evaluator_.reset();
+  roadmap_.Clear();
+  candidates_.Clear();
+  queue_.clear();
+  initialized_ = false;
+  goal_vertex_ = explore_candidate_ = best_candidate_ = -1;
+  max_cost_ = 0.0;
+  stats_ = PlannerStats();
+  seconds_before_solve_ = 0.0;
+  rng_.seed(options_.seed);
+}
+
+Status RrgPlanner::Setup(PlanningProblem problem) {
+  Clear();
+  OASIS_RETURN_IF_ERROR(options_.Validate());
+  OASIS_RETURN_IF_ERROR(problem.Validate());
+  auto problem_copy = std::make_unique<PlanningProblem>(std::move(problem));
+  OASIS_ASSIGN_OR_RETURN(CovarianceRecovery covariance,
+                         CovarianceRecovery::Create(problem_copy->snapshot));
+  auto covariance_ptr = std::make_unique<CovarianceRecovery>(std::move(covariance));
+  OASIS_ASSIGN_OR_RETURN(LinkProposer proposer,
+                         LinkProposer::Create(problem_copy.get(), covariance_ptr.get(),
+                                              options_.max_links_per_pose,
+                                              options_.min_link_probability));
+  OASIS_ASSIGN_OR_RETURN(ReferencePathEvaluator evaluator,
+                         ReferencePathEvaluator::Create(problem_copy->snapshot,
+                                                        problem_copy->current_node,
+                                                        options_.utility));
+  problem_ = std::move(problem_copy);
+  covariance_ = std::move(covariance_ptr);
+  proposer_ = std::make_unique<LinkProposer>(std::move(proposer));
+  evaluator_ = std::make_unique<ReferencePathEvaluator>(std::move(evaluator));
+  return Status::Ok();
+}
+
+double RrgPlanner::ElapsedSeconds() const {
+  return seconds_before_solve_ +
+         std::chrono::duration<double>(TerminationCondition::Clock::now() - solve_start_).count();
+}
+
+double RrgPlanner::Cost(double uncertainty, double revisit_distance) const {
+  return options_.alpha * uncertainty / options_.uncertainty_threshold +
+         (1.0 - options_.alpha) * revisit_distance / options_.max_revisit_distance;
+}
+
+Status RrgPlanner::Connect(int from, int to, bool on_chain) {
+  OASIS_ASSIGN_OR_RETURN(EdgeInformation information,
+                         ComputeEdgeInformation(roadmap_.vertex(from).pose, roadmap_.vertex(to).pose,
+                                                options_.pose_spacing, *problem_, *proposer_));
+  const int edge = roadmap_.AddEdge(from, to, on_chain, std::move(information));
+  // Candidates already at `from` continue along the new edge.
+  for (int c : roadmap_.vertex(from).candidates) {
+    if (!candidates_[c].pruned) queue_.push_back({c, edge});
+  }
+  return Status::Ok();
+}
+
+// The root, the look-ahead chain, and exploring's cost (ComputeMaxCost).
+Status RrgPlanner::Initialize() {
+  const InformationSnapshot& snapshot = *problem_->snapshot;
+  const int current = *snapshot.IndexOf(problem_->current_node);
+  roadmap_.AddVertex(snapshot.mean(current), 0);
+  Candidate root;
+  OASIS_ASSIGN_OR_RETURN(const PathUncertainty at_root, evaluator_->Evaluate({}));
+  root.uncertainty = at_root.uncertainty;
+  root.cost = Cost(root.uncertainty, 0.0);
+  roadmap_.mutable_vertex(0).candidates.push_back(candidates_.Add(root));
+  for (size_t k = 0; k < problem_->lookahead.size(); ++k) {
+    const int vertex = roadmap_.AddVertex(problem_->lookahead[k], static_cast<int>(k) + 1);
+    OASIS_RETURN_IF_ERROR(Connect(vertex - 1, vertex, /*on_chain=*/true));
+  }
+  goal_vertex_ = roadmap_.num_vertices() - 1;
+  max_cost_ = std::numeric_limits<double>::infinity();
+  OASIS_RETURN_IF_ERROR(ProcessQueue());
+  for (int c : roadmap_.vertex(goal_vertex_).candidates) {
+    if (candidates_[c].explores()) explore_candidate_ = c;
+  }
+  if (explore_candidate_ < 0) return InternalError("the look-ahead chain produced no candidate");
+  max_cost_ = candidates_[explore_candidate_].cost;
+  initialized_ = true;
+  return Status::Ok();
+}
+
+// One RRG iteration: sample, extend the nearest vertex toward it, connect the near vertices both
+// ways, and propagate the candidates the new edges open up.
+Status RrgPlanner::Iterate() {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const SurveyRegion& region = problem_->region;
+  const Pose3& root = roadmap_.vertex(0).pose;
+  // Samples keep the root's attitude and its offset from the region's plane (its depth, or its
+  // stand-off from the hull).
+  const Eigen::Vector2d root_ab = region.CoordinatesOf(root.translation);
+  const Eigen::Vector3d offset = root.translation - region.PointAt(root_ab.x(), root_ab.y());
+  const Eigen::Vector3d sample =
+      region.PointAt(unit(rng_) * region.length_u, unit(rng_) * region.length_v) + offset;
+
+  const int nearest = roadmap_.Nearest(sample);
+  Eigen::Vector3d step = sample - roadmap_.vertex(nearest).pose.translation;
+  const double distance = step.norm();
+  if (distance < 1e-3) return Status::Ok();
+  if (distance > options_.max_edge_length) step *= options_.max_edge_length / distance;
+  const int added =
+      roadmap_.AddVertex(Pose3(roadmap_.vertex(nearest).pose.translation + step, root.rotation), -1);
+
+  const Eigen::Vector3d position = roadmap_.vertex(added).pose.translation;
+  std::vector<int> neighbours = {nearest};
+  for (int v : roadmap_.Near(position, options_.near_radius, {nearest, added})) {
+    neighbours.push_back(v);
+  }
+  for (int v : neighbours) {
+    OASIS_RETURN_IF_ERROR(Connect(v, added, /*on_chain=*/false));
+    OASIS_RETURN_IF_ERROR(Connect(added, v, /*on_chain=*/false));
+  }
+  return ProcessQueue();
+}
+
+Status RrgPlanner::ProcessQueue() {
+  while (!queue_.empty()) {
+    const QueueItem item = queue_.front();
+    queue_.pop_front();
+    ++stats_.candidates_processed;
+    if (candidates_[item.candidate].pruned) continue;
+    if (item.edge >= 0) {
+      OASIS_RETURN_IF_ERROR(Propagate(item.candidate, item.edge));
+      continue;
+    }
+    // Copy: propagation may add edges to no vertex, but candidates_ may grow (references move).
+    const std::vector<int> out_edges = roadmap_.vertex(candidates_[item.candidate].vertex).out_edges;
+    for (int edge : out_edges) {
+      if (candidates_[item.candidate].pruned) break;
+      OASIS_RETURN_IF_ERROR(Propagate(item.candidate, edge));
+    }
+  }
+  return Status::Ok();
+}
+
+// PropagatePath: P' = P + e, pruned before its (expensive) uncertainty when its distance alone
+// rules it out.
+Status RrgPlanner::Propagate(int parent_index, int edge_index) {
+  ++stats_.candidates_propagated;
+  const RoadmapEdge& edge = roadmap_.edge(edge_index);
+  const Candidate parent = candidates_[parent_index];
+  Candidate child;
+  child.parent = parent_index;
+  child.edge = edge_index;
+  child.vertex = edge.to;
+  child.revisit_distance = parent.revisit_distance + (edge.on_chain ? 0.0 : edge.information.length);
+  child.path_length = parent.path_length + edge.information.length;
+  if (child.revisit_distance > options_.max_revisit_distance) return Status::Ok();
+  if (options_.prune_by_cost_bound &&
+      (1.0 - options_.alpha) * child.revisit_distance / options_.max_revisit_distance > max_cost_) {
+    return Status::Ok();
+  }
+  std::vector<const EdgeInformation*> path;
+  const int index = candidates_.Add(child);
+  for (int e : candidates_.EdgesOf(index)) path.push_back(&roadmap_.edge(e).information);
+  auto evaluated = evaluator_->Evaluate(path);
+  if (!evaluated.ok()) return evaluated.status().WithContext("evaluating a candidate path");
+  candidates_[index].uncertainty = evaluated->uncertainty;
+  candidates_[index].cost = Cost(evaluated->uncertainty, child.revisit_distance);
+  if (!AdmitAtVertex(index)) {
+    candidates_[index].pruned = true;
+    return Status::Ok();
+  }
+  queue_.push_back({index, -1});
+  if (child.vertex == goal_vertex_) UpdateBest(index);
+  return Status::Ok();
+}
+
+// The vertex rules of METHOD §6: dominance in (U, d) and at most β candidates per vertex. A
+// candidate that only travelled the look-ahead chain is never dropped.
+bool RrgPlanner::AdmitAtVertex(int index) {
+  RoadmapVertex& vertex = roadmap_.mutable_vertex(candidates_[index].vertex);
+  const Candidate& candidate = candidates_[index];
+  if (options_.prune_dominated && !candidate.explores()) {
+    for (int other : vertex.candidates) {
+      const Candidate& existing = candidates_[other];
+      if (!existing.pruned && existing.uncertainty <= candidate.uncertainty &&
+          existing.revisit_distance <= candidate.revisit_distance) {
+        return false;
+      }
+    }
+    for (int other : vertex.candidates) {
+      Candidate& existing = candidates_[other];
+      if (!existing.pruned && !existing.explores() && candidate.uncertainty <= existing.uncertainty &&
+          candidate.revisit_distance <= existing.revisit_distance) {
+        existing.pruned = true;
+      }
+    }
+  }
+  vertex.candidates.push_back(index);
+  // β: drop the costliest revisit candidates beyond the limit.
+  std::vector<int> alive;
+  for (int c : vertex.candidates) {
+    if (!candidates_[c].pruned && !candidates_[c].explores()) alive.push_back(c);
+  }
+  if (static_cast<int>(alive.size()) > options_.max_candidates_per_vertex) {
+    std::stable_sort(alive.begin(), alive.end(),
+                     [this](int a, int b) { return candidates_[a].cost < candidates_[b].cost; });
+    for (size_t k = options_.max_candidates_per_vertex; k < alive.size(); ++k) {
+      candidates_[alive[k]].pruned = true;
+    }
+  }
+  return !candidates_[index].pruned;
+}
+
+// Step 1 of the selection: among revisits at the goal, prefer U ≤ U_upper, then the lowest cost.
+void RrgPlanner::UpdateBest(int index) {
+  const Candidate& candidate = candidates_[index];
+  if (candidate.explores()) return;
+  auto key = [this](const Candidate& c) {
+    return std::make_pair(c.uncertainty > options_.uncertainty_threshold, c.cost);
+  };
+  if (best_candidate_ >= 0 && !(key(candidate) < key(candidates_[best_candidate_]))) return;
+  best_candidate_ = index;
+  stats_.seconds_to_best = ElapsedSeconds();
+}
+
+PlanResult RrgPlanner::MakeResult(PlannerStatus status) const {
+  PlanResult result;
+  result.status = status;
+  const Candidate& explore = candidates_[explore_candidate_];
+  result.explore_uncertainty = explore.uncertainty;
+  result.explore_cost = explore.cost;
+  // Step 2: revisit only if it beats exploring. A pruned best was beaten at its vertex only by
+  // candidates whose descendants reach the goal too, so the alive best is kept current.
+  int selected = explore_candidate_;
+  if (best_candidate_ >= 0 && candidates_[best_candidate_].cost < explore.cost) {
+    selected = best_candidate_;
+    result.action = PlanAction::kRevisit;
+  }
+  const Candidate& chosen = candidates_[selected];
+  const std::vector<int> edges = candidates_.EdgesOf(selected);
+  int last_revisit_edge = -1;
+  for (size_t k = 0; k < edges.size(); ++k) {
+    if (!roadmap_.edge(edges[k]).on_chain) last_revisit_edge = static_cast<int>(k);
+  }
+  for (size_t k = 0; k < edges.size(); ++k) {
+    const EdgeInformation& information = roadmap_.edge(edges[k]).information;
+    result.path.insert(result.path.end(), information.poses.begin(), information.poses.end());
+    if (static_cast<int>(k) <= last_revisit_edge) {
+      result.revisit_path.insert(result.revisit_path.end(), information.poses.begin(),
+                                 information.poses.end());
+    }
+    result.expected_registrations += information.expected_registrations();
+  }
+  result.predicted_uncertainty = chosen.uncertainty;
+  result.predicted_cost = chosen.cost;
+  result.predicted_length = chosen.path_length;
+  result.revisit_distance = chosen.revisit_distance;
+  result.stats = stats_;
+  result.stats.action = result.action;
+  result.stats.predicted_uncertainty = chosen.uncertainty;
+  result.stats.predicted_length = chosen.path_length;
+  if (selected == explore_candidate_) result.stats.seconds_to_best = 0.0;
+  return result;
+}
+
+StatusOr<PlanResult> RrgPlanner::Solve(const TerminationCondition& condition) {
+  if (!is_set_up()) return FailedPreconditionError("RrgPlanner::Solve called before Setup");
+  OASIS_RETURN_IF_ERROR(condition.Validate());
+  TerminationCondition running = condition;
+  running.Start();
+  solve_start_ = TerminationCondition::Clock::now();
+  if (!initialized_) OASIS_RETURN_IF_ERROR(Initialize());
+  int iterations = 0;
+  std::string reason;
+  while ((reason = running.Reason(iterations)).empty()) {
+    OASIS_RETURN_IF_ERROR(Iterate());
+    ++iterations;
+  }
+  stats_.iterations += iterations;
+  stats_.vertices = roadmap_.num_vertices();
+  stats_.edges = roadmap_.num_edges();
+  stats_.total_seconds = ElapsedSeconds();
+  seconds_before_solve_ = stats_.total_seconds;
+  const PlannerStatus status = reason == "iterations"    ? PlannerStatus::kIterationsDone
+                               : reason == "time budget" ? PlannerStatus::kTimeout
+                                                         : PlannerStatus::kStopped;
+  return MakeResult(status);
+}
+
+}  // namespace oasis

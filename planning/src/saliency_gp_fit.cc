@@ -1,0 +1,298 @@
+#include "oasis/planning/saliency_gp_fit.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "saliency_gp_internal.h"
+
+namespace oasis {
+
+using saliency_internal::CovarianceFactor;
+using saliency_internal::Kernel;
+using saliency_internal::kLogTwoPi;
+using saliency_internal::NeighbourGrid;
+
+Status SaliencyGpFitOptions::Validate() const {
+  std::ostringstream message;
+  message << "SaliencyGpFitOptions.";
+  const auto bounds = [&](const char* min_name, double min, const char* max_name, double max) {
+    if (!(std::isfinite(min) && min > 0.0)) {
+      message << min_name << " must be finite and > 0, got " << min;
+    } else if (!(std::isfinite(max) && max >= min)) {
+      message << max_name << " must be finite and >= " << min_name << " (" << min << "), got "
+              << max;
+    } else {
+      return true;
+    }
+    return false;
+  };
+  if (!bounds("min_length_scale", min_length_scale, "max_length_scale", max_length_scale) ||
+      !bounds("min_signal_variance", min_signal_variance, "max_signal_variance",
+              max_signal_variance) ||
+      !bounds("min_noise_variance", min_noise_variance, "max_noise_variance", max_noise_variance)) {
+    return InvalidArgumentError(message.str());
+  }
+  if (grid_size < 2 || grid_size > 50) {
+    message << "grid_size must be in [2, 50], got " << grid_size;
+  } else if (max_refinement_evaluations < 0 || max_refinement_evaluations > 10000) {
+    message << "max_refinement_evaluations must be in [0, 10000], got "
+            << max_refinement_evaluations;
+  } else if (!(tolerance > 0.0 && tolerance <= 1.0)) {
+    message << "tolerance must be in (0, 1], got " << tolerance;
+  } else {
+    return Status::Ok();
+  }
+  return InvalidArgumentError(message.str());
+}
+
+std::string SaliencyGpFitSummary::ToString() const {
+  char line[160];
+  std::snprintf(line, sizeof(line), "log p %.6g -> %.6g in %d evaluations",
+                start_log_marginal_likelihood, log_marginal_likelihood, num_evaluations);
+  return line;
+}
+
+namespace {
+
+// Search coordinates θ = (log l, log r), r = σn²/σ0, in a box.
+using Theta = std::array<double, 2>;
+
+struct Evaluation {
+  double log_marginal_likelihood = -HUGE_VAL;
+  double length_scale = 0.0;
+  double signal_variance = 0.0;
+  double noise_variance = 0.0;
+};
+
+// The profiled log marginal likelihood max_σ0 log p(y | l, σ0, r σ0) over the bounds.
+class ProfiledLikelihood {
+ public:
+  ProfiledLikelihood(const std::vector<Eigen::Vector3d>& points, Eigen::VectorXd residual,
+                     KernelForm kernel_form, const SaliencyGpFitOptions& fit)
+      : points_(points), residual_(std::move(residual)), kernel_form_(kernel_form), fit_(fit) {
+    lower_ = {std::log(fit.min_length_scale),
+              std::log(fit.min_noise_variance / fit.max_signal_variance)};
+    upper_ = {std::log(fit.max_length_scale),
+              std::log(fit.max_noise_variance / fit.min_signal_variance)};
+  }
+
+  const Theta& lower() const { return lower_; }
+  const Theta& upper() const { return upper_; }
+  int num_evaluations() const { return num_evaluations_; }
+
+  Theta Clamp(Theta theta) const {
+    for (int d = 0; d < 2; ++d) theta[d] = std::min(std::max(theta[d], lower_[d]), upper_[d]);
+    return theta;
+  }
+
+  // The profiled maximum at θ (inside the box: Clamp it first).
+  StatusOr<Evaluation> Evaluate(const Theta& theta) {
+    const double length_scale =
+        std::min(std::max(std::exp(theta[0]), fit_.min_length_scale), fit_.max_length_scale);
+    return Evaluate(length_scale, std::exp(theta[1]), /*signal_variance=*/0.0);
+  }
+
+  // log p at l, r and σ0 = signal_variance, or at the best σ0 within the bounds if that is 0.
+  // An indefinite C (possible with KernelForm::kIsotropic) gives log p = −∞, not an error.
+  StatusOr<Evaluation> Evaluate(double length_scale, double ratio, double signal_variance) {
+    ++num_evaluations_;
+    Evaluation evaluation;
+    const NeighbourGrid grid(points_, length_scale);
+    bool not_positive_definite = false;
+    StatusOr<std::unique_ptr<CovarianceFactor>> factor = CovarianceFactor::Create(
+        points_, grid, Kernel{kernel_form_, length_scale, 1.0}, ratio, &not_positive_definite);
+    if (not_positive_definite) return evaluation;
+    if (!factor.ok()) return factor.status();
+    Eigen::VectorXd solution;
+    OASIS_RETURN_IF_ERROR((*factor)->Solve(residual_, &solution));
+    const double n = static_cast<double>(residual_.size());
+    const double q = residual_.dot(solution);
+    const bool profiled = signal_variance <= 0.0;
+    if (profiled) {
+      // σ0 ∈ [min σ0, max σ0] and r σ0 ∈ [min σn², max σn²].
+      const double low = std::max(fit_.min_signal_variance, fit_.min_noise_variance / ratio);
+      const double high = std::min(fit_.max_signal_variance, fit_.max_noise_variance / ratio);
+      signal_variance = std::min(std::max(q / n, low), high);
+    }
+    evaluation.length_scale = length_scale;
+    evaluation.signal_variance = signal_variance;
+    evaluation.noise_variance = ratio * signal_variance;
+    if (profiled) {  // rounding must not leave the bounds
+      evaluation.noise_variance = std::min(
+          std::max(evaluation.noise_variance, fit_.min_noise_variance), fit_.max_noise_variance);
+    }
+    evaluation.log_marginal_likelihood = -0.5 * q / signal_variance -
+                                         0.5 * (*factor)->LogDeterminant() -
+                                         0.5 * n * std::log(signal_variance) - 0.5 * n * kLogTwoPi;
+    return evaluation;
+  }
+
+ private:
+  const std::vector<Eigen::Vector3d>& points_;
+  const Eigen::VectorXd residual_;
+  const KernelForm kernel_form_;
+  const SaliencyGpFitOptions& fit_;
+  Theta lower_, upper_;
+  int num_evaluations_ = 0;
+};
+
+}  // namespace
+
+StatusOr<SaliencyGpOptions> FitSaliencyGpHyperparameters(
+    const SaliencyGpOptions& start, const std::vector<Eigen::Vector3d>& positions,
+    const std::vector<double>& saliency, const SaliencyGpFitOptions& fit,
+    SaliencyGpFitSummary* summary) {
+  OASIS_RETURN_IF_ERROR(fit.Validate());
+  OASIS_RETURN_IF_ERROR(start.Validate());
+  const SurveyMetric metric(start);
+  OASIS_ASSIGN_OR_RETURN(
+      const std::vector<Eigen::Vector3d> points,
+      saliency_internal::ScaleTrainingData(
+          metric, start, std::min(start.length_scale, fit.min_length_scale), positions, saliency));
+  const int n = static_cast<int>(points.size());
+  if (n == 0) return InvalidArgumentError("no training points to fit the saliency GP to");
+  const double prior_mean = saliency_internal::PriorMeanOf(start, saliency);
+  Eigen::VectorXd residual(n);
+  for (int i = 0; i < n; ++i) residual[i] = saliency[i] - prior_mean;
+
+  ProfiledLikelihood objective(points, std::move(residual), start.kernel_form, fit);
+  OASIS_ASSIGN_OR_RETURN(
+      const Evaluation start_evaluation,
+      objective.Evaluate(start.length_scale, start.noise_variance / start.signal_variance,
+                         start.signal_variance));
+  Evaluation best;
+  const auto consider = [&](const Theta& theta) -> StatusOr<double> {
+    OASIS_ASSIGN_OR_RETURN(const Evaluation evaluation, objective.Evaluate(theta));
+    if (evaluation.log_marginal_likelihood > best.log_marginal_likelihood) best = evaluation;
+    return -evaluation.log_marginal_likelihood;  // the refinement minimizes
+  };
+
+  // The start, clamped, then the grid. A dimension with equal bounds has one grid point.
+  const Theta start_theta = objective.Clamp(
+      {std::log(start.length_scale), std::log(start.noise_variance / start.signal_variance)});
+  OASIS_ASSIGN_OR_RETURN(double start_cost, consider(start_theta));
+  std::vector<int> free_dimensions;
+  Theta step{0.0, 0.0};
+  for (int d = 0; d < 2; ++d) {
+    const double range = objective.upper()[d] - objective.lower()[d];
+    if (range > 0.0) {
+      free_dimensions.push_back(d);
+      step[d] = range / (fit.grid_size - 1);
+    }
+  }
+  const int count_l = step[0] > 0.0 ? fit.grid_size : 1;
+  const int count_r = step[1] > 0.0 ? fit.grid_size : 1;
+  Theta best_theta = start_theta;
+  double best_cost = start_cost;
+  for (int i = 0; i < count_l; ++i) {
+    for (int j = 0; j < count_r; ++j) {
+      const Theta theta =
+          objective.Clamp({objective.lower()[0] + i * step[0], objective.lower()[1] + j * step[1]});
+      OASIS_ASSIGN_OR_RETURN(const double cost, consider(theta));
+      if (cost < best_cost) {
+        best_cost = cost;
+        best_theta = theta;
+      }
+    }
+  }
+
+  // Nelder–Mead over the free dimensions, vertices clamped to the box, from the best grid point
+  // with edges of one grid step (pointing inwards at an upper bound). Each step is taken only
+  // when the budget still allows all the evaluations it may need.
+  const int dimension = static_cast<int>(free_dimensions.size());
+  int budget = fit.max_refinement_evaluations;
+  const auto evaluate = [&](const Theta& theta, double* cost) -> Status {
+    --budget;
+    OASIS_ASSIGN_OR_RETURN(*cost, consider(theta));
+    return Status::Ok();
+  };
+  const auto combine = [&](const Theta& a, const Theta& b, double t) {  // a + t (b − a)
+    Theta result = a;
+    for (int d : free_dimensions) result[d] = a[d] + t * (b[d] - a[d]);
+    return objective.Clamp(result);
+  };
+  std::vector<std::pair<double, Theta>> simplex{{best_cost, best_theta}};
+  if (dimension > 0 && budget >= dimension) {
+    for (int d : free_dimensions) {
+      Theta vertex = best_theta;
+      const bool room_above = vertex[d] + step[d] <= objective.upper()[d];
+      vertex[d] += room_above ? step[d] : -step[d];
+      vertex = objective.Clamp(vertex);
+      double cost = 0.0;
+      OASIS_RETURN_IF_ERROR(evaluate(vertex, &cost));
+      simplex.emplace_back(cost, vertex);
+    }
+  }
+  const auto by_cost = [](const auto& a, const auto& b) { return a.first < b.first; };
+  while (dimension > 0 && static_cast<int>(simplex.size()) == dimension + 1 && budget > 0) {
+    std::stable_sort(simplex.begin(), simplex.end(), by_cost);
+    double span = 0.0;
+    for (const auto& vertex : simplex) {
+      for (int d : free_dimensions) {
+        span = std::max(span, std::abs(vertex.second[d] - simplex[0].second[d]));
+      }
+    }
+    if (span < fit.tolerance) break;
+    Theta centroid = simplex[0].second;
+    for (int d : free_dimensions) {
+      centroid[d] = 0.0;
+      for (int v = 0; v < dimension; ++v) centroid[d] += simplex[v].second[d] / dimension;
+    }
+    std::pair<double, Theta>& worst = simplex.back();
+    const double best_vertex_cost = simplex[0].first;
+    const double second_worst_cost = simplex[dimension - 1].first;
+    const Theta reflected = combine(centroid, worst.second, -1.0);
+    double reflected_cost = 0.0;
+    OASIS_RETURN_IF_ERROR(evaluate(reflected, &reflected_cost));
+    if (reflected_cost < best_vertex_cost) {
+      worst = {reflected_cost, reflected};
+      if (budget <= 0) break;
+      const Theta expanded = combine(centroid, reflected, 2.0);
+      double expanded_cost = 0.0;
+      OASIS_RETURN_IF_ERROR(evaluate(expanded, &expanded_cost));
+      if (expanded_cost < reflected_cost) worst = {expanded_cost, expanded};
+    } else if (reflected_cost < second_worst_cost) {
+      worst = {reflected_cost, reflected};
+    } else {
+      if (budget <= 0) break;
+      const bool outside = reflected_cost < worst.first;
+      const Theta contracted = combine(centroid, outside ? reflected : worst.second, 0.5);
+      double contracted_cost = 0.0;
+      OASIS_RETURN_IF_ERROR(evaluate(contracted, &contracted_cost));
+      if (contracted_cost < std::min(reflected_cost, worst.first)) {
+        worst = {contracted_cost, contracted};
+      } else {
+        if (budget < dimension) break;
+        for (size_t v = 1; v < simplex.size(); ++v) {  // shrink towards the best vertex
+          simplex[v].second = combine(simplex[0].second, simplex[v].second, 0.5);
+          OASIS_RETURN_IF_ERROR(evaluate(simplex[v].second, &simplex[v].first));
+        }
+      }
+    }
+  }
+
+  if (!(best.log_marginal_likelihood > -HUGE_VAL)) {
+    return NumericalFailureError(
+        "no hyper-parameters within the bounds make the saliency covariance positive definite "
+        "(kernel_form " +
+        std::string(ToString(start.kernel_form)) + ")");
+  }
+  SaliencyGpOptions result = start;
+  result.length_scale = best.length_scale;
+  result.signal_variance = best.signal_variance;
+  result.noise_variance = best.noise_variance;
+  if (summary != nullptr) {
+    summary->start_log_marginal_likelihood = start_evaluation.log_marginal_likelihood;
+    summary->log_marginal_likelihood = best.log_marginal_likelihood;
+    summary->num_evaluations = objective.num_evaluations();
+  }
+  return result;
+}
+
+}  // namespace oasis

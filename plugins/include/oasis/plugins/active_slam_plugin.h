@@ -1,0 +1,80 @@
+// ActiveSlamPlugin: the opportunistic active SLAM planner as a plugin (name "active_slam").
+//
+// The embedding robot (or any SLAM system, through SnapshotBuilder) drives it like every plugin:
+// Initialize(config) → Start() → OnSnapshot(snapshot) after each backend update → Stop(). On
+// each snapshot the plugin re-trains its saliency GP on the keyframes whose local saliency is
+// known. At a planning event the robot asks Plan(current keyframe, look-ahead poses of its nominal
+// policy) and gets the action (explore or revisit), the path, the predicted U and length and the
+// Table 3 statistics; after each registration attempt it reports the outcome with
+// RecordRegistrationAttempt, so the plugin learns g(S_Lt, S_Lv) itself.
+//
+// Config keys (all optional; defaults in brackets):
+//   planner: alpha [0.9], threshold (U_upper) [0.01], d_upper [40], beta [20], max_edge [2],
+//            near_radius [3], spacing (Δd) [0.5], links (n_plink) [2], min_link_probability [0.1],
+//            seed [1]
+//   budget:  budget_ms [1000] (0: none), iterations [0] (0: none) — at least one must be set
+//   GP:      trackline_spacing (Δh) [2], survey_heading (rad) [0], fit_gp [true]
+//   models:  footprint [1.5], odometry_sigma (6 numbers per Δd step: x,y,z,roll,pitch,yaw)
+//            [0.05,0.05,0.01,0.002,0.002,0.01], registration_sigma (az,el,rot) [0.02,0.02,0.01],
+//            depth_sigma [0.01] (0: none), attitude_sigma [0.002] (0: none),
+//            camera (down|forward) [down]
+//   region:  region = x0,y0,length_u,length_v (a horizontal rectangle at the current depth)
+//            [the keyframes' bounding box, grown by region_margin [2] m]
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "oasis/planning/link_model.h"
+#include "oasis/planning/rrg_planner.h"
+#include "oasis/planning/saliency_gp.h"
+#include "oasis/plugins/plugin.h"
+
+namespace oasis {
+
+class ActiveSlamPlugin final : public Plugin {
+ public:
+  static constexpr const char* kName = "active_slam";
+
+  std::string name() const override { return kName; }
+  Status Initialize(const PluginConfig& config) override;
+  Status Start() override;
+  Status OnSnapshot(std::shared_ptr<const InformationSnapshot> snapshot) override;
+  Status Stop() override;
+
+  // Plans one event on the latest snapshot. FailedPrecondition before the first snapshot;
+  // errors of the problem (unknown current node, empty look-ahead, ...) name the field.
+  StatusOr<PlanResult> Plan(NodeId current_node, const std::vector<Pose3>& lookahead);
+  // Teaches the link model one registration outcome (saliencies in [0, 1]).
+  Status RecordRegistrationAttempt(double target_saliency, double virtual_saliency, bool success);
+
+  const LinkModel& link_model() const { return *link_model_; }
+  std::shared_ptr<const SaliencyGp> saliency() const { return saliency_; }
+  std::shared_ptr<const InformationSnapshot> snapshot() const { return snapshot_; }
+  const RrgPlannerOptions& planner_options() const { return planner_options_; }
+
+ private:
+  StatusOr<PlanningProblem> MakeProblem(NodeId current_node,
+                                        const std::vector<Pose3>& lookahead) const;
+  SurveyRegion RegionFor(const Pose3& current) const;
+
+  RrgPlannerOptions planner_options_;
+  double budget_ms_ = 1000.0;
+  int iterations_ = 0;
+  SaliencyGpOptions gp_options_;
+  bool fit_gp_ = true;
+  double footprint_ = 1.5;
+  Matrix6d odometry_information_ = Matrix6d::Identity();
+  Eigen::Matrix<double, 5, 5> registration_information_ = Eigen::Matrix<double, 5, 5>::Identity();
+  double depth_information_ = 0.0;
+  Eigen::Matrix2d attitude_information_ = Eigen::Matrix2d::Zero();
+  Pose3 T_v_c_;
+  std::vector<double> region_;  // x0, y0, length_u, length_v; empty: the keyframes' box
+  double region_margin_ = 2.0;
+
+  std::shared_ptr<LinkModel> link_model_ = std::make_shared<LinkModel>();
+  std::shared_ptr<const SaliencyGp> saliency_;
+  std::shared_ptr<const InformationSnapshot> snapshot_;
+};
+
+}  // namespace oasis

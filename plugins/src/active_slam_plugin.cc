@@ -1,0 +1,214 @@
+#include "oasis/plugins/active_slam_plugin.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "oasis/planning/saliency_gp_fit.h"
+
+namespace oasis {
+namespace {
+
+// "a,b,c" → numbers; InvalidArgument naming the key unless there are `count` finite numbers.
+StatusOr<std::vector<double>> ParseNumbers(const std::string& key, const std::string& text,
+                                           size_t count) {
+  std::vector<double> numbers;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) {
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end != '\0' || !std::isfinite(value)) {
+      return InvalidArgumentError("config key '" + key + "': '" + item + "' is not a number");
+    }
+    numbers.push_back(value);
+  }
+  if (numbers.size() != count) {
+    return InvalidArgumentError("config key '" + key + "': expected " + std::to_string(count) +
+                                " comma-separated numbers, got '" + text + "'");
+  }
+  return numbers;
+}
+
+// Information diag(1/σ²) from standard deviations (each > 0).
+StatusOr<Eigen::MatrixXd> InformationFromSigmas(const std::string& key,
+                                                const std::vector<double>& sigmas) {
+  Eigen::VectorXd diagonal(sigmas.size());
+  for (size_t i = 0; i < sigmas.size(); ++i) {
+    if (!(sigmas[i] > 0.0)) {
+      return InvalidArgumentError("config key '" + key + "': standard deviations must be > 0");
+    }
+    diagonal(i) = 1.0 / (sigmas[i] * sigmas[i]);
+  }
+  return Eigen::MatrixXd(diagonal.asDiagonal());
+}
+
+}  // namespace
+
+Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
+  // Every setting starts from its default, so a failed Initialize leaves nothing behind.
+  planner_options_ = RrgPlannerOptions();
+  budget_ms_ = 1000.0;
+  iterations_ = 0;
+  gp_options_ = SaliencyGpOptions();
+  fit_gp_ = true;
+  footprint_ = 1.5;
+  region_.clear();
+  region_margin_ = 2.0;
+  RrgPlannerOptions& o = planner_options_;
+  OASIS_ASSIGN_OR_RETURN(o.alpha, config.GetDouble("alpha", o.alpha));
+  OASIS_ASSIGN_OR_RETURN(o.uncertainty_threshold, config.GetDouble("threshold", o.uncertainty_threshold));
+  OASIS_ASSIGN_OR_RETURN(o.max_revisit_distance, config.GetDouble("d_upper", o.max_revisit_distance));
+  OASIS_ASSIGN_OR_RETURN(o.max_candidates_per_vertex, config.GetInt("beta", o.max_candidates_per_vertex));
+  OASIS_ASSIGN_OR_RETURN(o.max_edge_length, config.GetDouble("max_edge", o.max_edge_length));
+  OASIS_ASSIGN_OR_RETURN(o.near_radius, config.GetDouble("near_radius", o.near_radius));
+  OASIS_ASSIGN_OR_RETURN(o.pose_spacing, config.GetDouble("spacing", o.pose_spacing));
+  OASIS_ASSIGN_OR_RETURN(o.max_links_per_pose, config.GetInt("links", o.max_links_per_pose));
+  OASIS_ASSIGN_OR_RETURN(o.min_link_probability,
+                         config.GetDouble("min_link_probability", o.min_link_probability));
+  OASIS_ASSIGN_OR_RETURN(const int seed, config.GetInt("seed", static_cast<int>(o.seed)));
+  o.seed = static_cast<std::uint32_t>(seed);
+  OASIS_RETURN_IF_ERROR(o.Validate());
+
+  OASIS_ASSIGN_OR_RETURN(budget_ms_, config.GetDouble("budget_ms", budget_ms_));
+  OASIS_ASSIGN_OR_RETURN(iterations_, config.GetInt("iterations", iterations_));
+  if (budget_ms_ < 0.0 || iterations_ < 0 || (budget_ms_ == 0.0 && iterations_ == 0)) {
+    return InvalidArgumentError(
+        "config keys 'budget_ms' and 'iterations': need a positive time or iteration budget");
+  }
+
+  gp_options_.keyframe_spacing = o.pose_spacing;
+  OASIS_ASSIGN_OR_RETURN(gp_options_.trackline_spacing,
+                         config.GetDouble("trackline_spacing", gp_options_.trackline_spacing));
+  OASIS_ASSIGN_OR_RETURN(gp_options_.survey_heading,
+                         config.GetDouble("survey_heading", gp_options_.survey_heading));
+  OASIS_RETURN_IF_ERROR(gp_options_.Validate());
+  OASIS_ASSIGN_OR_RETURN(fit_gp_, config.GetBool("fit_gp", fit_gp_));
+
+  OASIS_ASSIGN_OR_RETURN(footprint_, config.GetDouble("footprint", footprint_));
+  OASIS_ASSIGN_OR_RETURN(const std::string odometry,
+                         config.GetString("odometry_sigma", "0.05,0.05,0.01,0.002,0.002,0.01"));
+  OASIS_ASSIGN_OR_RETURN(const auto odometry_sigmas, ParseNumbers("odometry_sigma", odometry, 6));
+  OASIS_ASSIGN_OR_RETURN(odometry_information_, InformationFromSigmas("odometry_sigma", odometry_sigmas));
+  OASIS_ASSIGN_OR_RETURN(const std::string registration,
+                         config.GetString("registration_sigma", "0.02,0.02,0.01"));
+  OASIS_ASSIGN_OR_RETURN(const auto registration_sigmas,
+                         ParseNumbers("registration_sigma", registration, 3));
+  OASIS_ASSIGN_OR_RETURN(
+      registration_information_,
+      InformationFromSigmas("registration_sigma",
+                            {registration_sigmas[0], registration_sigmas[1], registration_sigmas[2],
+                             registration_sigmas[2], registration_sigmas[2]}));
+  OASIS_ASSIGN_OR_RETURN(const double depth_sigma, config.GetDouble("depth_sigma", 0.01));
+  OASIS_ASSIGN_OR_RETURN(const double attitude_sigma, config.GetDouble("attitude_sigma", 0.002));
+  if (depth_sigma < 0.0 || attitude_sigma < 0.0) {
+    return InvalidArgumentError("config keys 'depth_sigma' and 'attitude_sigma' must be >= 0");
+  }
+  depth_information_ = depth_sigma > 0.0 ? 1.0 / (depth_sigma * depth_sigma) : 0.0;
+  attitude_information_ = attitude_sigma > 0.0
+                              ? Eigen::Matrix2d(Eigen::Matrix2d::Identity() /
+                                                (attitude_sigma * attitude_sigma))
+                              : Eigen::Matrix2d::Zero();
+  OASIS_ASSIGN_OR_RETURN(const std::string camera, config.GetString("camera", "down"));
+  if (camera == "down") {
+    T_v_c_ = Pose3(Eigen::Vector3d::Zero(),
+                   Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())));
+  } else if (camera == "forward") {
+    // Optical axis along the vehicle's x, image x along −y, image y along −z.
+    Eigen::Matrix3d R_v_c;
+    R_v_c << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+    T_v_c_ = Pose3(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_v_c));
+  } else {
+    return InvalidArgumentError("config key 'camera': expected down or forward, got '" + camera + "'");
+  }
+  if (config.Has("region")) {
+    OASIS_ASSIGN_OR_RETURN(const std::string region, config.GetString("region"));
+    OASIS_ASSIGN_OR_RETURN(region_, ParseNumbers("region", region, 4));
+  }
+  OASIS_ASSIGN_OR_RETURN(region_margin_, config.GetDouble("region_margin", region_margin_));
+  return Status::Ok();
+}
+
+Status ActiveSlamPlugin::Start() { return Status::Ok(); }
+Status ActiveSlamPlugin::Stop() { return Status::Ok(); }
+
+Status ActiveSlamPlugin::OnSnapshot(std::shared_ptr<const InformationSnapshot> snapshot) {
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<double> saliency;
+  for (int i = 0; i < snapshot->num_nodes(); ++i) {
+    const double s = snapshot->metadata(i).local_saliency;
+    if (std::isnan(s)) continue;
+    positions.push_back(snapshot->position(i));
+    saliency.push_back(s);
+  }
+  SaliencyGpOptions options = gp_options_;
+  if (fit_gp_ && positions.size() >= 2) {
+    OASIS_ASSIGN_OR_RETURN(options, FitSaliencyGpHyperparameters(gp_options_, positions, saliency,
+                                                                 SaliencyGpFitOptions{}));
+  }
+  OASIS_ASSIGN_OR_RETURN(SaliencyGp gp, SaliencyGp::Create(options));
+  OASIS_RETURN_IF_ERROR(gp.Train(positions, saliency));
+  saliency_ = std::make_shared<SaliencyGp>(std::move(gp));
+  snapshot_ = std::move(snapshot);
+  return Status::Ok();
+}
+
+Status ActiveSlamPlugin::RecordRegistrationAttempt(double target_saliency,
+                                                   double virtual_saliency, bool success) {
+  return link_model_->RecordAttempt(target_saliency, virtual_saliency, success);
+}
+
+SurveyRegion ActiveSlamPlugin::RegionFor(const Pose3& current) const {
+  SurveyRegion region;
+  if (region_.size() == 4) {
+    region.origin = Eigen::Vector3d(region_[0], region_[1], current.translation.z());
+    region.length_u = region_[2];
+    region.length_v = region_[3];
+    return region;
+  }
+  Eigen::Vector2d low = current.translation.head<2>(), high = low;
+  for (int i = 0; i < snapshot_->num_nodes(); ++i) {
+    low = low.cwiseMin(snapshot_->position(i).head<2>());
+    high = high.cwiseMax(snapshot_->position(i).head<2>());
+  }
+  low.array() -= region_margin_;
+  high.array() += region_margin_;
+  region.origin = Eigen::Vector3d(low.x(), low.y(), current.translation.z());
+  region.length_u = high.x() - low.x();
+  region.length_v = high.y() - low.y();
+  return region;
+}
+
+StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(NodeId current_node,
+                                                        const std::vector<Pose3>& lookahead) const {
+  if (snapshot_ == nullptr) {
+    return FailedPreconditionError("active_slam: Plan called before the first snapshot");
+  }
+  OASIS_ASSIGN_OR_RETURN(const int current, snapshot_->IndexOf(current_node));
+  PlanningProblem problem;
+  problem.snapshot = snapshot_;
+  problem.current_node = current_node;
+  problem.lookahead = lookahead;
+  problem.region = RegionFor(snapshot_->mean(current));
+  problem.saliency = saliency_;
+  problem.link_model = link_model_;
+  problem.T_v_c = T_v_c_;
+  problem.footprint_radius = footprint_;
+  problem.odometry_information = odometry_information_;
+  problem.registration_information = registration_information_;
+  problem.depth_information = depth_information_;
+  problem.attitude_information = attitude_information_;
+  return problem;
+}
+
+StatusOr<PlanResult> ActiveSlamPlugin::Plan(NodeId current_node,
+                                            const std::vector<Pose3>& lookahead) {
+  OASIS_ASSIGN_OR_RETURN(PlanningProblem problem, MakeProblem(current_node, lookahead));
+  RrgPlanner planner(planner_options_);
+  OASIS_RETURN_IF_ERROR(planner.Setup(std::move(problem)));
+  std::vector<TerminationCondition> budget;
+  if (budget_ms_ > 0.0) budget.push_back(TerminationCondition::TimeBudgetMilliseconds(budget_ms_));
+  if (iterations_ > 0) budget.push_back(TerminationCondition::Iterations(iterations_));
+  return planner.Solve(TerminationCondition::AnyOf(budget));
+}
+
+}  // namespace oasis

@@ -1,0 +1,205 @@
+#include "oasis/plugins/plugin_config.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace oasis {
+namespace {
+
+constexpr const char* kWhitespace = " \t\r";
+
+std::string Trim(const std::string& text) {
+  const std::size_t begin = text.find_first_not_of(kWhitespace);
+  if (begin == std::string::npos) return "";
+  const std::size_t end = text.find_last_not_of(kWhitespace);
+  return text.substr(begin, end - begin + 1);
+}
+
+bool IsValidKey(const std::string& key) {
+  if (key.empty()) return false;
+  for (const char c : key) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' && c != '-') {
+      return false;
+    }
+  }
+  return true;
+}
+
+Status BadValue(const std::string& key, const std::string& value, const char* expected) {
+  return InvalidArgumentError("config key '" + key + "': '" + value + "' is not " + expected);
+}
+
+Status MissingKey(const std::string& key) {
+  return NotFoundError("missing config key '" + key + "'");
+}
+
+// Parses all of `value` with std::from_chars (locale-independent).
+template <typename T>
+bool ParseWhole(const std::string& value, T* result) {
+  const char* begin = value.data();
+  const char* end = begin + value.size();
+  if (begin != end && *begin == '+') {  // from_chars rejects a leading '+'
+    ++begin;
+    if (begin != end && *begin == '-') return false;
+  }
+  const auto [ptr, error] = std::from_chars(begin, end, *result);
+  return error == std::errc() && ptr == end && begin != end;
+}
+
+StatusOr<double> ParseDouble(const std::string& key, const std::string& value) {
+  double result = 0.0;
+  if (!ParseWhole(value, &result) || !std::isfinite(result)) {
+    return BadValue(key, value, "a finite number");
+  }
+  return result;
+}
+
+StatusOr<int> ParseInt(const std::string& key, const std::string& value) {
+  int result = 0;
+  if (!ParseWhole(value, &result)) return BadValue(key, value, "an integer in the range of int");
+  return result;
+}
+
+StatusOr<bool> ParseBool(const std::string& key, const std::string& value) {
+  std::string lower = value;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == "true" || lower == "1" || lower == "yes") return true;
+  if (lower == "false" || lower == "0" || lower == "no") return false;
+  return BadValue(key, value, "a bool (true, false, 1, 0, yes, no)");
+}
+
+}  // namespace
+
+StatusOr<PluginConfig> PluginConfig::Parse(const std::string& text) {
+  PluginConfig config;
+  std::map<std::string, int> first_line;
+  std::istringstream stream(text);
+  std::string raw;
+  int line_number = 0;
+  while (std::getline(stream, raw)) {
+    ++line_number;
+    const std::string line = Trim(raw);
+    if (line.empty() || line[0] == '#') continue;
+    const std::string where = "line " + std::to_string(line_number) + ": ";
+    const std::size_t equals = line.find('=');
+    if (equals == std::string::npos) {
+      return InvalidArgumentError(where + "expected key=value, got '" + line + "'");
+    }
+    std::string key = Trim(line.substr(0, equals));
+    if (key.compare(0, 2, "--") == 0) key.erase(0, 2);
+    if (!IsValidKey(key)) return InvalidArgumentError(where + "bad key '" + key + "'");
+    const auto [it, inserted] = first_line.emplace(key, line_number);
+    if (!inserted) {
+      return InvalidArgumentError(where + "key '" + key + "' repeated (first on line " +
+                                  std::to_string(it->second) + ")");
+    }
+    config.values_[key] = Trim(line.substr(equals + 1));
+  }
+  return config;
+}
+
+StatusOr<PluginConfig> PluginConfig::FromFile(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) return NotFoundError("cannot open config file '" + path + "'");
+  std::ostringstream text;
+  text << file.rdbuf();
+  StatusOr<PluginConfig> config = Parse(text.str());
+  if (!config.ok()) return config.status().WithContext(path);
+  return config;
+}
+
+Status PluginConfig::Set(const std::string& key, const std::string& value) {
+  if (!IsValidKey(key)) {
+    return InvalidArgumentError("bad config key '" + key + "' (allowed: [A-Za-z0-9_.-]+)");
+  }
+  if (value.find_first_of("\r\n") != std::string::npos) {
+    return InvalidArgumentError("config key '" + key + "': value has a line break");
+  }
+  values_[key] = value;
+  return Status::Ok();
+}
+
+const std::string* PluginConfig::Find(const std::string& key) const {
+  const auto it = values_.find(key);
+  if (it == values_.end()) return nullptr;
+  used_keys_.insert(key);
+  return &it->second;
+}
+
+StatusOr<std::string> PluginConfig::GetString(const std::string& key) const {
+  const std::string* value = Find(key);
+  if (value == nullptr) return MissingKey(key);
+  return *value;
+}
+
+StatusOr<std::string> PluginConfig::GetString(const std::string& key,
+                                              const std::string& default_value) const {
+  const std::string* value = Find(key);
+  return value == nullptr ? default_value : *value;
+}
+
+StatusOr<double> PluginConfig::GetDouble(const std::string& key) const {
+  const std::string* value = Find(key);
+  if (value == nullptr) return MissingKey(key);
+  return ParseDouble(key, *value);
+}
+
+StatusOr<double> PluginConfig::GetDouble(const std::string& key, double default_value) const {
+  const std::string* value = Find(key);
+  if (value == nullptr) return default_value;
+  return ParseDouble(key, *value);
+}
+
+StatusOr<int> PluginConfig::GetInt(const std::string& key) const {
+  const std::string* value = Find(key);
+  if (value == nullptr) return MissingKey(key);
+  return ParseInt(key, *value);
+}
+
+StatusOr<int> PluginConfig::GetInt(const std::string& key, int default_value) const {
+  const std::string* value = Find(key);
+  if (value == nullptr) return default_value;
+  return ParseInt(key, *value);
+}
+
+StatusOr<bool> PluginConfig::GetBool(const std::string& key) const {
+  const std::string* value = Find(key);
+  if (value == nullptr) return MissingKey(key);
+  return ParseBool(key, *value);
+}
+
+StatusOr<bool> PluginConfig::GetBool(const std::string& key, bool default_value) const {
+  const std::string* value = Find(key);
+  if (value == nullptr) return default_value;
+  return ParseBool(key, *value);
+}
+
+std::vector<std::string> PluginConfig::UnusedKeys() const {
+  std::vector<std::string> unused;
+  for (const auto& [key, value] : values_) {
+    if (used_keys_.count(key) == 0) unused.push_back(key);
+  }
+  return unused;
+}
+
+Status PluginConfig::CheckAllKeysUsed() const {
+  const std::vector<std::string> unused = UnusedKeys();
+  if (unused.empty()) return Status::Ok();
+  std::string message = "unknown config keys (never read):";
+  for (std::size_t k = 0; k < unused.size(); ++k) {
+    message += (k == 0 ? " '" : ", '") + unused[k] + "'";
+  }
+  return InvalidArgumentError(message);
+}
+
+std::string PluginConfig::ToString() const {
+  std::string text;
+  for (const auto& [key, value] : values_) text += key + "=" + value + "\n";
+  return text;
+}
+
+}  // namespace oasis

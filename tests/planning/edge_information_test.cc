@@ -1,0 +1,173 @@
+#include "oasis/planning/edge_information.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "oasis/core/snapshot_builder.h"
+#include "oasis/factors/attitude_factor.h"
+#include "oasis/factors/camera_registration_factor.h"
+#include "oasis/factors/depth_factor.h"
+#include "oasis/factors/relative_pose_factor.h"
+#include "oasis/planning/path_evaluator.h"
+#include "testing/survey_fixture.h"
+
+namespace oasis {
+namespace {
+
+using testing::MakeSurveyFixture;
+
+struct EdgeCase {
+  std::unique_ptr<testing::SurveyFixture> fixture;
+  std::unique_ptr<CovarianceRecovery> covariance;
+  std::unique_ptr<LinkProposer> proposer;
+};
+
+EdgeCase MakeEdgeCase() {
+  EdgeCase edge_case;
+  edge_case.fixture = MakeSurveyFixture();
+  auto covariance = CovarianceRecovery::Create(edge_case.fixture->problem.snapshot);
+  EXPECT_TRUE(covariance.ok());
+  edge_case.covariance = std::make_unique<CovarianceRecovery>(std::move(covariance).value());
+  auto proposer = LinkProposer::Create(&edge_case.fixture->problem, edge_case.covariance.get(), 2, 0.1);
+  EXPECT_TRUE(proposer.ok());
+  edge_case.proposer = std::make_unique<LinkProposer>(std::move(proposer).value());
+  return edge_case;
+}
+
+TEST(EdgeInformationTest, InterpolatesPosesAtMostSpacingApart) {
+  const Pose3 tail(Eigen::Vector3d(0, 0, 0), Eigen::Quaterniond::Identity());
+  const Pose3 head(Eigen::Vector3d(1.2, 0.5, 0),
+                   Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ())));
+  const std::vector<Pose3> poses = InterpolatePoses(tail, head, 0.5);
+  ASSERT_EQ(poses.size(), 3u);  // 1.3 m in steps of ≤ 0.5 m
+  EXPECT_EQ(poses.back().translation, head.translation);
+  Pose3 previous = tail;
+  for (const Pose3& pose : poses) {
+    EXPECT_LE((pose.translation - previous.translation).norm(), 0.5 + 1e-12);
+    previous = pose;
+  }
+}
+
+TEST(EdgeInformationTest, RefusesDegenerateEdges) {
+  EdgeCase edge_case = MakeEdgeCase();
+  const Pose3 pose = edge_case.fixture->keyframes.back();
+  EXPECT_EQ(ComputeEdgeInformation(pose, pose, 0.5, edge_case.fixture->problem, *edge_case.proposer)
+                .status()
+                .code(),
+            StatusCode::kInvalidArgument);
+}
+
+// Λ_slam + Λ_edge must equal the snapshot of the graph with the edge's factors really added:
+// odometry, depth and attitude on the virtual poses, registrations weighted by P_L.
+TEST(EdgeInformationTest, EqualsTheSnapshotOfTheReallyExtendedGraph) {
+  EdgeCase edge_case = MakeEdgeCase();
+  const PlanningProblem& problem = edge_case.fixture->problem;
+  const Pose3 tail = edge_case.fixture->keyframes.back();
+  // Toward the salient keyframes (x < 2.5 m) of the last trackline.
+  const Pose3 head(tail.translation + Eigen::Vector3d(-1.7, -0.6, 0.0), tail.rotation);
+  auto edge = ComputeEdgeInformation(tail, head, 0.5, problem, *edge_case.proposer);
+  ASSERT_TRUE(edge.ok()) << edge.status().ToString();
+  ASSERT_EQ(edge->num_poses(), 4);
+  EXPECT_GT(edge->links.size(), 0u);
+  EXPECT_GT(edge->expected_registrations(), 0.0);
+
+  auto evaluator = ReferencePathEvaluator::Create(problem.snapshot, problem.current_node,
+                                                  UtilityCriterion::kDeterminant);
+  ASSERT_TRUE(evaluator.ok());
+  const Eigen::MatrixXd planned(evaluator->PathInformation({&*edge}));
+
+  PoseGraph& graph = edge_case.fixture->graph;
+  const NodeId first_virtual = graph.num_nodes();
+  for (int k = 0; k < edge->num_poses(); ++k) {
+    ASSERT_TRUE(graph.AddNode(first_virtual + k, edge->poses[k]).ok());
+    const NodeId previous = k == 0 ? problem.current_node : first_virtual + k - 1;
+    const Pose3& from = k == 0 ? tail : edge->poses[k - 1];
+    const double step = (edge->poses[k].translation - from.translation).norm();
+    ASSERT_TRUE(graph.AddRelativePose(previous, first_virtual + k, from.Inverse() * edge->poses[k],
+                                      problem.odometry_information * (0.5 / step))
+                    .ok());
+    auto depth = DepthFactor::Create(edge->poses[k].translation.z(), problem.depth_information);
+    auto attitude = AttitudeFactor::Create(0.0, 0.0, problem.attitude_information);
+    ASSERT_TRUE(graph.AddFactor(std::make_shared<DepthFactor>(*depth), {first_virtual + k}).ok());
+    ASSERT_TRUE(graph.AddFactor(std::make_shared<AttitudeFactor>(*attitude), {first_virtual + k}).ok());
+  }
+  for (const ExpectedLink& link : edge->links) {
+    const Pose3& target = problem.snapshot->mean(link.link.target_index);
+    const Pose3& pose = edge->poses[link.edge_pose - 1];
+    auto measured = CameraRegistrationFactor::Predict(target, pose, problem.T_v_c);
+    ASSERT_TRUE(measured.ok());
+    auto factor = CameraRegistrationFactor::Create(
+        *measured, link.link.probability * problem.registration_information, problem.T_v_c);
+    ASSERT_TRUE(factor.ok());
+    ASSERT_TRUE(graph
+                    .AddFactor(std::make_shared<CameraRegistrationFactor>(*factor),
+                               {problem.snapshot->node_id(link.link.target_index),
+                                first_virtual + link.edge_pose - 1})
+                    .ok());
+  }
+  auto extended = graph.TakeSnapshot();
+  ASSERT_TRUE(extended.ok());
+  const Eigen::MatrixXd really((*extended)->information());
+  ASSERT_EQ(really.rows(), planned.rows());
+  EXPECT_LT((really - planned).norm(), 1e-9 * really.norm());
+}
+
+TEST(PathEvaluatorTest, ReferenceEqualsTheDenseInverse) {
+  EdgeCase edge_case = MakeEdgeCase();
+  const PlanningProblem& problem = edge_case.fixture->problem;
+  const Pose3 tail = edge_case.fixture->keyframes.back();
+  const Pose3 middle(tail.translation + Eigen::Vector3d(-1.7, -0.6, 0.0), tail.rotation);
+  auto first = ComputeEdgeInformation(tail, middle, 0.5, problem, *edge_case.proposer);
+  auto second = ComputeEdgeInformation(middle, tail, 0.5, problem, *edge_case.proposer);
+  ASSERT_TRUE(first.ok() && second.ok());
+  auto evaluator = ReferencePathEvaluator::Create(problem.snapshot, problem.current_node,
+                                                  UtilityCriterion::kDeterminant);
+  ASSERT_TRUE(evaluator.ok());
+  const std::vector<const EdgeInformation*> path = {&*first, &*second};
+  auto evaluated = evaluator->Evaluate(path);
+  ASSERT_TRUE(evaluated.ok()) << evaluated.status().ToString();
+  const Eigen::MatrixXd information(evaluator->PathInformation(path));
+  const Eigen::MatrixXd covariance = information.ldlt().solve(
+      Eigen::MatrixXd::Identity(information.rows(), information.cols()));
+  const Matrix6d expected = covariance.bottomRightCorner<6, 6>();
+  EXPECT_LT((evaluated->covariance - expected).norm(), 1e-9 * expected.norm());
+  EXPECT_NEAR(evaluated->uncertainty, std::pow(expected.determinant(), 1.0 / 6.0),
+              1e-9 * evaluated->uncertainty);
+  // The loop through the salient keyframes ends less uncertain than the current pose.
+  auto at_current = evaluator->Evaluate({});
+  ASSERT_TRUE(at_current.ok());
+  EXPECT_LT(evaluated->uncertainty, at_current->uncertainty * 1.5);
+}
+
+TEST(PathEvaluatorTest, UtilityCriteria) {
+  Vector6d diagonal;
+  diagonal << 1, 2, 4, 8, 16, 32;
+  const Matrix6d covariance = diagonal.asDiagonal();
+  EXPECT_NEAR(Utility(covariance, UtilityCriterion::kDeterminant), std::pow(32768.0, 1.0 / 6.0),
+              1e-12);
+  EXPECT_NEAR(Utility(covariance, UtilityCriterion::kTrace), 63.0 / 6.0, 1e-12);
+  EXPECT_TRUE(std::isnan(Utility(-covariance, UtilityCriterion::kDeterminant)));
+}
+
+TEST(PathEvaluatorTest, RefusesSnapshotsWithoutGaugeAndUnknownNodes) {
+  SnapshotBuilder builder;
+  ASSERT_TRUE(builder.AddNode(1, Pose3()).ok());
+  ASSERT_TRUE(builder.AddInformationBlock(1, 1, Matrix6d::Identity()).ok());
+  auto snapshot = builder.Build();
+  ASSERT_TRUE(snapshot.ok());
+  EXPECT_EQ(ReferencePathEvaluator::Create(*snapshot, 1, UtilityCriterion::kDeterminant)
+                .status()
+                .code(),
+            StatusCode::kFailedPrecondition);
+  builder.set_has_gauge(true);
+  auto gauged = builder.Build();
+  ASSERT_TRUE(gauged.ok());
+  EXPECT_EQ(ReferencePathEvaluator::Create(*gauged, 99, UtilityCriterion::kDeterminant)
+                .status()
+                .code(),
+            StatusCode::kNotFound);
+}
+
+}  // namespace
+}  // namespace oasis

@@ -1,0 +1,168 @@
+#include "oasis/planning/rrg_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "testing/survey_fixture.h"
+
+namespace oasis {
+namespace {
+
+using testing::MakeSurveyFixture;
+using testing::SurveyFixtureOptions;
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+RrgPlannerOptions SmallEventOptions() {
+  RrgPlannerOptions options;
+  options.max_revisit_distance = 12.0;
+  options.max_edge_length = 1.5;
+  options.near_radius = 1.6;
+  options.seed = 7;
+  return options;
+}
+
+// U of continuing to explore, from a one-iteration event.
+double ExploreUncertainty(const PlanningProblem& problem) {
+  RrgPlanner planner(SmallEventOptions());
+  EXPECT_TRUE(planner.Setup(problem).ok());
+  auto result = planner.Solve(TerminationCondition::Iterations(1));
+  EXPECT_TRUE(result.ok());
+  return result.ok() ? result->explore_uncertainty : 0.0;
+}
+
+TEST(RrgPlannerTest, SolveBeforeSetupIsAFailedPrecondition) {
+  RrgPlanner planner;
+  const auto result = planner.Solve(TerminationCondition::Iterations(5));
+  EXPECT_EQ(result.status().code(), StatusCode::kFailedPrecondition);
+}
+
+TEST(RrgPlannerTest, InvalidOptionsAndProblemsNameTheField) {
+  auto fixture = MakeSurveyFixture();
+  RrgPlannerOptions options;
+  options.alpha = 1.5;
+  RrgPlanner bad_options(options);
+  const Status alpha = bad_options.Setup(fixture->problem);
+  EXPECT_TRUE(Contains(alpha.message(), "alpha") && Contains(alpha.message(), "1.5"))
+      << alpha.message();
+
+  RrgPlanner planner;
+  PlanningProblem no_lookahead = fixture->problem;
+  no_lookahead.lookahead.clear();
+  EXPECT_TRUE(Contains(planner.Setup(no_lookahead).message(), "lookahead"));
+  PlanningProblem unknown_node = fixture->problem;
+  unknown_node.current_node = 12345;
+  EXPECT_TRUE(Contains(planner.Setup(unknown_node).message(), "12345"));
+  PlanningProblem no_snapshot = fixture->problem;
+  no_snapshot.snapshot = nullptr;
+  EXPECT_TRUE(Contains(planner.Setup(no_snapshot).message(), "snapshot"));
+  EXPECT_FALSE(planner.is_set_up());
+
+  ASSERT_TRUE(planner.Setup(fixture->problem).ok());
+  EXPECT_EQ(planner.Solve(TerminationCondition::Iterations(0)).status().code(),
+            StatusCode::kInvalidArgument);
+  EXPECT_EQ(planner.Solve(TerminationCondition::TimeBudgetMilliseconds(0)).status().code(),
+            StatusCode::kInvalidArgument);
+}
+
+TEST(RrgPlannerTest, IterationBudgetIsRespectedAndStatsAreFilled) {
+  auto fixture = MakeSurveyFixture();
+  RrgPlanner planner(SmallEventOptions());
+  ASSERT_TRUE(planner.Setup(fixture->problem).ok());
+  auto result = planner.Solve(TerminationCondition::Iterations(15));
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_EQ(result->status, PlannerStatus::kIterationsDone);
+  EXPECT_EQ(result->stats.iterations, 15);
+  EXPECT_GT(result->stats.candidates_propagated, 15);
+  EXPECT_GE(result->stats.candidates_processed, 1);
+  EXPECT_EQ(result->stats.vertices, planner.roadmap().num_vertices());
+  EXPECT_GT(result->stats.total_seconds, 0.0);
+  EXPECT_LE(result->stats.seconds_to_best, result->stats.total_seconds);
+  EXPECT_GT(result->explore_uncertainty, 0.0);
+  EXPECT_FALSE(result->path.empty());
+  // Anytime: a second Solve continues the same event.
+  auto more = planner.Solve(TerminationCondition::Iterations(5));
+  ASSERT_TRUE(more.ok());
+  EXPECT_EQ(more->stats.iterations, 20);
+}
+
+TEST(RrgPlannerTest, SameSeedAndIterationsGiveTheSamePlan) {
+  auto fixture = MakeSurveyFixture();
+  PlanResult results[2];
+  for (PlanResult& result : results) {
+    RrgPlanner planner(SmallEventOptions());
+    ASSERT_TRUE(planner.Setup(fixture->problem).ok());
+    auto solved = planner.Solve(TerminationCondition::Iterations(25));
+    ASSERT_TRUE(solved.ok());
+    result = *solved;
+  }
+  EXPECT_EQ(results[0].action, results[1].action);
+  EXPECT_EQ(results[0].stats.candidates_propagated, results[1].stats.candidates_propagated);
+  EXPECT_EQ(results[0].predicted_uncertainty, results[1].predicted_uncertainty);
+  ASSERT_EQ(results[0].path.size(), results[1].path.size());
+  for (size_t k = 0; k < results[0].path.size(); ++k) {
+    EXPECT_EQ(results[0].path[k].translation, results[1].path[k].translation);
+  }
+}
+
+TEST(RrgPlannerTest, ExternalStopAndTimeBudgetReturnTheBestSoFar) {
+  auto fixture = MakeSurveyFixture();
+  RrgPlanner planner(SmallEventOptions());
+  ASSERT_TRUE(planner.Setup(fixture->problem).ok());
+  std::atomic<bool> stop{true};
+  auto stopped = planner.Solve(TerminationCondition::ExternalStop(&stop));
+  ASSERT_TRUE(stopped.ok());
+  EXPECT_EQ(stopped->status, PlannerStatus::kStopped);
+  EXPECT_EQ(stopped->stats.iterations, 0);
+  EXPECT_EQ(stopped->action, PlanAction::kExplore);
+  auto timed = planner.Solve(TerminationCondition::AnyOf(
+      {TerminationCondition::TimeBudgetMilliseconds(1), TerminationCondition::Iterations(100000)}));
+  ASSERT_TRUE(timed.ok());
+  EXPECT_EQ(timed->status, PlannerStatus::kTimeout);
+}
+
+TEST(RrgPlannerTest, RevisitsThroughTheSalientRegionNearTheThreshold) {
+  auto fixture = MakeSurveyFixture();
+  RrgPlannerOptions options = SmallEventOptions();
+  options.uncertainty_threshold = 0.9 * ExploreUncertainty(fixture->problem);
+  RrgPlanner planner(options);
+  ASSERT_TRUE(planner.Setup(fixture->problem).ok());
+  auto result = planner.Solve(TerminationCondition::Iterations(30));
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  SCOPED_TRACE(result->stats.ToString());
+  EXPECT_EQ(result->action, PlanAction::kRevisit);
+  EXPECT_LT(result->predicted_uncertainty, result->explore_uncertainty);
+  EXPECT_LT(result->predicted_cost, result->explore_cost);
+  EXPECT_GT(result->revisit_distance, 0.0);
+  EXPECT_GT(result->expected_registrations, 0.5);
+  // It goes to where the salient keyframes (x < 2.5 m) are within the camera footprint.
+  bool near_salient = false;
+  for (const Pose3& pose : result->revisit_path) near_salient |= pose.translation.x() < 3.0;
+  EXPECT_TRUE(near_salient);
+  // The revisit ends back where exploration stopped.
+  ASSERT_FALSE(result->revisit_path.empty());
+  EXPECT_LT((result->revisit_path.back().translation - fixture->keyframes.back().translation).norm(),
+            1e-9);
+}
+
+TEST(RrgPlannerTest, ExploresWhenNothingIsSalient) {
+  SurveyFixtureOptions options;
+  options.salient_x_end = 0.0;
+  auto fixture = MakeSurveyFixture(options);
+  RrgPlannerOptions planner_options = SmallEventOptions();
+  planner_options.uncertainty_threshold = 0.9 * ExploreUncertainty(fixture->problem);
+  RrgPlanner planner(planner_options);
+  ASSERT_TRUE(planner.Setup(fixture->problem).ok());
+  auto result = planner.Solve(TerminationCondition::Iterations(30));
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  SCOPED_TRACE(result->stats.ToString());
+  EXPECT_EQ(result->action, PlanAction::kExplore);
+  EXPECT_TRUE(result->revisit_path.empty());
+  EXPECT_EQ(result->revisit_distance, 0.0);
+}
+
+}  // namespace
+}  // namespace oasis

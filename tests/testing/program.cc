@@ -1,0 +1,52 @@
+#include "testing/program.h"
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace oasis::testing {
+
+ProgramRun RunProgram(const std::string& program, const std::string& arguments) {
+  const std::string command = "OPENBLAS_NUM_THREADS=1 " + std::string(OASIS_BINARY_DIR) + "/bin/" +
+                              program + " " + arguments + " 2>&1";
+  ProgramRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[4096];
+  while (fgets(buffer, sizeof(buffer), pipe) != nullptr) run.output += buffer;
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+bool FileExists(const std::string& path) { return std::ifstream(path).good(); }
+
+std::string ReadFile(const std::string& path) {
+  std::stringstream contents;
+  contents << std::ifstream(path).rdbuf();
+  return contents.str();
+}
+
+std::string ScratchFile(const std::string& prefix, const std::string& name) {
+  const std::string path = std::string(OASIS_BINARY_DIR) + "/" + prefix + name;
+  std::remove(path.c_str());
+  return path;
+}
+
+std::string WriteScratchFile(const std::string& prefix, const std::string& name,
+                             const std::string& contents) {
+  const std::string path = ScratchFile(prefix, name);
+  std::ofstream(path) << contents;
+  return path;
+}
+
+double JsonNumber(const std::string& json, const std::string& key) {
+  const size_t at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(json.substr(at + key.size() + 4));
+}
+
+}  // namespace oasis::testing

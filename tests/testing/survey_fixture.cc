@@ -1,0 +1,123 @@
+#include "testing/survey_fixture.h"
+
+#include <gtest/gtest.h>
+
+#include "oasis/factors/attitude_factor.h"
+#include "oasis/factors/camera_registration_factor.h"
+#include "oasis/factors/depth_factor.h"
+#include "oasis/planning/saliency_gp_fit.h"
+
+namespace oasis::testing {
+
+Pose3 DownLookingCamera() {
+  return Pose3(Eigen::Vector3d::Zero(),
+               Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())));
+}
+
+Matrix6d OdometryInformation() {
+  Vector6d sigma;
+  sigma << 0.05, 0.05, 0.01, 0.002, 0.002, 0.01;  // per 0.5 m step
+  return sigma.cwiseInverse().cwiseAbs2().asDiagonal();
+}
+
+Eigen::Matrix<double, 5, 5> RegistrationInformation() {
+  Eigen::Matrix<double, 5, 1> sigma;
+  sigma << 0.02, 0.02, 0.01, 0.01, 0.01;
+  return sigma.cwiseInverse().cwiseAbs2().asDiagonal();
+}
+
+std::unique_ptr<SurveyFixture> MakeSurveyFixture(const SurveyFixtureOptions& options) {
+  auto fixture = std::make_unique<SurveyFixture>();
+  const int per_line = options.keyframes_per_trackline;
+  for (int line = 0; line < options.tracklines; ++line) {
+    for (int k = 0; k < per_line; ++k) {
+      const int along = line % 2 == 0 ? k : per_line - 1 - k;
+      fixture->keyframes.push_back(
+          Pose3(Eigen::Vector3d(along * options.keyframe_spacing, line * options.trackline_spacing,
+                                options.depth),
+                Eigen::Quaterniond::Identity()));
+      fixture->saliency.push_back(
+          fixture->keyframes.back().translation.x() < options.salient_x_end ? 0.9 : 0.1);
+    }
+  }
+  PoseGraph& graph = fixture->graph;
+  const int n = static_cast<int>(fixture->keyframes.size());
+  for (int i = 0; i < n; ++i) {
+    EXPECT_TRUE(graph.AddNode(i, fixture->keyframes[i], NodeMetadata{double(i), fixture->saliency[i]})
+                    .ok());
+    auto depth = DepthFactor::Create(options.depth, 1e4);
+    auto attitude = AttitudeFactor::Create(0.0, 0.0, Eigen::Matrix2d::Identity() * 1e5);
+    EXPECT_TRUE(graph.AddFactor(std::make_shared<DepthFactor>(*depth), {i}).ok());
+    EXPECT_TRUE(graph.AddFactor(std::make_shared<AttitudeFactor>(*attitude), {i}).ok());
+    if (i > 0) {
+      const Pose3 step = fixture->keyframes[i - 1].Inverse() * fixture->keyframes[i];
+      const double length = std::max(step.translation.norm(), 1e-3);
+      EXPECT_TRUE(graph.AddRelativePose(i - 1, i, step,
+                                        OdometryInformation() * (options.keyframe_spacing / length))
+                      .ok());
+    }
+  }
+  EXPECT_TRUE(graph.AddPrior(0, fixture->keyframes[0], Matrix6d::Identity() * 1e6).ok());
+  // Registrations between salient keyframes of adjacent tracklines facing each other.
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const int line_i = i / per_line, line_j = j / per_line;
+      if (line_j != line_i + 1 || fixture->saliency[i] < 0.5 || fixture->saliency[j] < 0.5) continue;
+      const Eigen::Vector3d offset = fixture->keyframes[j].translation - fixture->keyframes[i].translation;
+      if (std::abs(offset.x()) > 1e-9) continue;
+      auto measured = CameraRegistrationFactor::Predict(fixture->keyframes[i], fixture->keyframes[j],
+                                                        DownLookingCamera());
+      EXPECT_TRUE(measured.ok());
+      auto factor = CameraRegistrationFactor::Create(*measured, RegistrationInformation(),
+                                                     DownLookingCamera());
+      EXPECT_TRUE(graph.AddFactor(std::make_shared<CameraRegistrationFactor>(*factor), {i, j}).ok());
+    }
+  }
+
+  PlanningProblem& problem = fixture->problem;
+  auto snapshot = graph.TakeSnapshot();
+  EXPECT_TRUE(snapshot.ok()) << snapshot.status().ToString();
+  problem.snapshot = *snapshot;
+  problem.current_node = n - 1;
+  // The nominal policy: across to the next trackline, then along it.
+  const Pose3& last = fixture->keyframes.back();
+  const double direction = options.tracklines % 2 == 0 ? 1.0 : -1.0;  // next line's heading in x
+  for (int k = 1; k <= 4; ++k) {
+    problem.lookahead.emplace_back(last.translation + Eigen::Vector3d(0.0, 0.5 * k, 0.0),
+                                   last.rotation);
+  }
+  for (int k = 1; k <= 4; ++k) {
+    problem.lookahead.emplace_back(
+        problem.lookahead[3].translation + Eigen::Vector3d(direction * 0.5 * k, 0.0, 0.0),
+        last.rotation);
+  }
+  problem.region.origin = Eigen::Vector3d(0.0, 0.0, options.depth);
+  problem.region.length_u = (per_line - 1) * options.keyframe_spacing;
+  problem.region.length_v = options.tracklines * options.trackline_spacing;
+
+  SaliencyGpOptions gp_options;
+  gp_options.keyframe_spacing = options.keyframe_spacing;
+  gp_options.trackline_spacing = options.trackline_spacing;
+  std::vector<Eigen::Vector3d> positions;
+  for (const Pose3& keyframe : fixture->keyframes) positions.push_back(keyframe.translation);
+  auto fitted = FitSaliencyGpHyperparameters(gp_options, positions, fixture->saliency,
+                                             SaliencyGpFitOptions{});
+  EXPECT_TRUE(fitted.ok()) << fitted.status().ToString();
+  auto gp = SaliencyGp::Create(*fitted);
+  EXPECT_TRUE(gp.ok());
+  EXPECT_TRUE(gp->Train(positions, fixture->saliency).ok());
+  problem.saliency = std::make_shared<SaliencyGp>(std::move(gp).value());
+  auto link_model = LinkModel::Create(LinkModelOptions{});
+  EXPECT_TRUE(link_model.ok());
+  problem.link_model = std::make_shared<LinkModel>(std::move(link_model).value());
+
+  problem.T_v_c = DownLookingCamera();
+  problem.footprint_radius = options.footprint_radius;
+  problem.odometry_information = OdometryInformation();
+  problem.registration_information = RegistrationInformation();
+  problem.depth_information = 1e4;
+  problem.attitude_information = Eigen::Matrix2d::Identity() * 1e5;
+  return fixture;
+}
+
+}  // namespace oasis::testing
