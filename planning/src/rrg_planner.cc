@@ -54,7 +54,9 @@ void RrgPlanner::Clear() {
   problem_.reset();
   proposer_.reset();
   covariance_.reset();
-  evaluator_.reset();
+  reference_.reset();
+  reduced_.reset();
+  states_.clear();
   roadmap_.Clear();
   candidates_.Clear();
   queue_.clear();
@@ -78,14 +80,22 @@ Status RrgPlanner::Setup(PlanningProblem problem) {
                          LinkProposer::Create(problem_copy.get(), covariance_ptr.get(),
                                               options_.max_links_per_pose,
                                               options_.min_link_probability));
-  OASIS_ASSIGN_OR_RETURN(ReferencePathEvaluator evaluator,
-                         ReferencePathEvaluator::Create(problem_copy->snapshot,
+  if (options_.evaluator == RrgPlannerOptions::Evaluator::kReduced) {
+    OASIS_ASSIGN_OR_RETURN(ReducedPathEvaluator evaluator,
+                           ReducedPathEvaluator::Create(covariance_ptr.get(),
                                                         problem_copy->current_node,
                                                         options_.utility));
+    reduced_ = std::make_unique<ReducedPathEvaluator>(std::move(evaluator));
+  } else {
+    OASIS_ASSIGN_OR_RETURN(ReferencePathEvaluator evaluator,
+                           ReferencePathEvaluator::Create(problem_copy->snapshot,
+                                                          problem_copy->current_node,
+                                                          options_.utility));
+    reference_ = std::make_unique<ReferencePathEvaluator>(std::move(evaluator));
+  }
   problem_ = std::move(problem_copy);
   covariance_ = std::move(covariance_ptr);
   proposer_ = std::make_unique<LinkProposer>(std::move(proposer));
-  evaluator_ = std::make_unique<ReferencePathEvaluator>(std::move(evaluator));
   return Status::Ok();
 }
 
@@ -117,7 +127,10 @@ Status RrgPlanner::Initialize() {
   const int current = *snapshot.IndexOf(problem_->current_node);
   roadmap_.AddVertex(snapshot.mean(current), 0);
   Candidate root;
-  OASIS_ASSIGN_OR_RETURN(const PathUncertainty at_root, evaluator_->Evaluate({}));
+  if (reduced_ != nullptr) states_.push_back(reduced_->Root());
+  OASIS_ASSIGN_OR_RETURN(const PathUncertainty at_root,
+                         reduced_ != nullptr ? reduced_->Uncertainty(*states_.front())
+                                             : reference_->Evaluate({}));
   root.uncertainty = at_root.uncertainty;
   root.cost = Cost(root.uncertainty, 0.0);
   roadmap_.mutable_vertex(0).candidates.push_back(candidates_.Add(root));
@@ -207,20 +220,35 @@ Status RrgPlanner::Propagate(int parent_index, int edge_index) {
       (1.0 - options_.alpha) * child.revisit_distance / options_.max_revisit_distance > max_cost_) {
     return Status::Ok();
   }
-  std::vector<const EdgeInformation*> path;
   const int index = candidates_.Add(child);
-  for (int e : candidates_.EdgesOf(index)) path.push_back(&roadmap_.edge(e).information);
-  auto evaluated = evaluator_->Evaluate(path);
+  auto evaluated = Evaluate(index);
   if (!evaluated.ok()) return evaluated.status().WithContext("evaluating a candidate path");
   candidates_[index].uncertainty = evaluated->uncertainty;
   candidates_[index].cost = Cost(evaluated->uncertainty, child.revisit_distance);
   if (!AdmitAtVertex(index)) {
     candidates_[index].pruned = true;
+    if (reduced_ != nullptr) states_[index].reset();  // a pruned candidate is never extended
     return Status::Ok();
   }
   queue_.push_back({index, -1});
   if (child.vertex == goal_vertex_) UpdateBest(index);
   return Status::Ok();
+}
+
+// U of a new candidate: its parent's reduced state extended by its edge, or (kReference) Λ_path
+// of its whole path factorized.
+StatusOr<PathUncertainty> RrgPlanner::Evaluate(int index) {
+  const Candidate& candidate = candidates_[index];
+  const EdgeInformation& edge = roadmap_.edge(candidate.edge).information;
+  if (reduced_ != nullptr) {
+    OASIS_ASSIGN_OR_RETURN(auto state, reduced_->Extend(*states_[candidate.parent], edge));
+    states_.resize(candidates_.size());
+    states_[index] = std::move(state);
+    return reduced_->Uncertainty(*states_[index]);
+  }
+  std::vector<const EdgeInformation*> path;
+  for (int e : candidates_.EdgesOf(index)) path.push_back(&roadmap_.edge(e).information);
+  return reference_->Evaluate(path);
 }
 
 // The vertex rules of METHOD §6: dominance in (U, d) and at most β candidates per vertex. A
@@ -241,6 +269,7 @@ bool RrgPlanner::AdmitAtVertex(int index) {
       if (!existing.pruned && !existing.explores() && candidate.uncertainty <= existing.uncertainty &&
           candidate.revisit_distance <= existing.revisit_distance) {
         existing.pruned = true;
+        if (reduced_ != nullptr) states_[other].reset();
       }
     }
   }
@@ -255,6 +284,7 @@ bool RrgPlanner::AdmitAtVertex(int index) {
                      [this](int a, int b) { return candidates_[a].cost < candidates_[b].cost; });
     for (size_t k = options_.max_candidates_per_vertex; k < alive.size(); ++k) {
       candidates_[alive[k]].pruned = true;
+      if (reduced_ != nullptr) states_[alive[k]].reset();
     }
   }
   return !candidates_[index].pruned;

@@ -148,6 +148,28 @@ TEST(RrgPlannerTest, RevisitsThroughTheSalientRegionNearTheThreshold) {
             1e-9);
 }
 
+TEST(RrgPlannerTest, ReducedAndReferenceEvaluatorsGiveTheSamePlan) {
+  auto fixture = MakeSurveyFixture();
+  RrgPlannerOptions options = SmallEventOptions();
+  options.uncertainty_threshold = 0.9 * ExploreUncertainty(fixture->problem);
+  PlanResult results[2];
+  for (auto evaluator :
+       {RrgPlannerOptions::Evaluator::kReduced, RrgPlannerOptions::Evaluator::kReference}) {
+    options.evaluator = evaluator;
+    RrgPlanner planner(options);
+    ASSERT_TRUE(planner.Setup(fixture->problem).ok());
+    auto result = planner.Solve(TerminationCondition::Iterations(12));
+    ASSERT_TRUE(result.ok()) << result.status().ToString();
+    results[evaluator == RrgPlannerOptions::Evaluator::kReduced ? 0 : 1] = *result;
+  }
+  EXPECT_EQ(results[0].action, results[1].action);
+  EXPECT_NEAR(results[0].predicted_uncertainty, results[1].predicted_uncertainty,
+              1e-9 * results[1].predicted_uncertainty);
+  EXPECT_NEAR(results[0].explore_uncertainty, results[1].explore_uncertainty,
+              1e-9 * results[1].explore_uncertainty);
+  EXPECT_EQ(results[0].path.size(), results[1].path.size());
+}
+
 TEST(RrgPlannerTest, ExploresWhenNothingIsSalient) {
   SurveyFixtureOptions options;
   options.salient_x_end = 0.0;

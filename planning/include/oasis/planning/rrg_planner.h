@@ -28,6 +28,7 @@
 #include "oasis/planning/path_evaluator.h"
 #include "oasis/planning/planner_stats.h"
 #include "oasis/planning/planning_problem.h"
+#include "oasis/planning/reduced_path_evaluator.h"
 #include "oasis/planning/roadmap.h"
 #include "oasis/planning/termination_condition.h"
 
@@ -56,6 +57,11 @@ struct RrgPlannerOptions {
   // otherwise add up to that of a real loop closure). [0, 1]. Default 0.1.
   double min_link_probability = 0.1;
   UtilityCriterion utility = UtilityCriterion::kDeterminant;
+  // How candidates are evaluated: kReduced (default) extends each candidate's reduced state by
+  // its last edge, at a cost independent of the map size; kReference factorizes Λ_path per
+  // candidate (the paper's method, the oracle). Both are exact.
+  enum class Evaluator { kReduced, kReference };
+  Evaluator evaluator = Evaluator::kReduced;
   // Pruning rules (METHOD §6); a candidate that only travelled the look-ahead chain is never pruned.
   bool prune_dominated = true;   // drop P' if another candidate at its vertex has U ≤ and d ≤
   bool prune_by_cost_bound = true;  // drop P' if (1 − α) d/d_upper alone exceeds exploring's cost
@@ -118,6 +124,7 @@ class RrgPlanner {
   Status Connect(int from, int to, bool on_chain);
   Status ProcessQueue();
   Status Propagate(int candidate, int edge);
+  StatusOr<PathUncertainty> Evaluate(int candidate);
   bool AdmitAtVertex(int candidate);
   double Cost(double uncertainty, double revisit_distance) const;
   void UpdateBest(int candidate);
@@ -128,7 +135,10 @@ class RrgPlanner {
   std::unique_ptr<PlanningProblem> problem_;
   std::unique_ptr<CovarianceRecovery> covariance_;
   std::unique_ptr<LinkProposer> proposer_;
-  std::unique_ptr<PathEvaluator> evaluator_;
+  std::unique_ptr<ReferencePathEvaluator> reference_;
+  std::unique_ptr<ReducedPathEvaluator> reduced_;
+  // Per candidate: its reduced state (kReduced only).
+  std::vector<std::shared_ptr<const ReducedPathState>> states_;
   std::mt19937 rng_;
 
   Roadmap roadmap_;
