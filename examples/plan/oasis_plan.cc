@@ -28,6 +28,7 @@
 #include "oasis/core/g2o_pose_graph.h"
 #include "oasis/core/pose_graph.h"
 #include "oasis/examples/json_writer.h"
+#include "oasis/planning/camera_mount.h"
 #include "oasis/planning/link_model.h"
 #include "oasis/planning/path_evaluator.h"
 #include "oasis/planning/planning_problem.h"
@@ -279,17 +280,11 @@ StatusOr<Settings> SettingsFromFlags() {
   }
 
   // Sensors and noise.
-  if (FLAGS_camera == "down") {
-    settings.T_v_c = Pose3(Eigen::Vector3d::Zero(),
-                           Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())));
-  } else if (FLAGS_camera == "forward") {
-    // Camera x right = vehicle −y, camera y down = vehicle −z, optical axis z = vehicle +x.
-    Eigen::Matrix3d R_v_c;
-    R_v_c << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-    settings.T_v_c = Pose3(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_v_c));
-  } else {
+  const StatusOr<CameraMount> mount = ParseCameraMount(FLAGS_camera);
+  if (!mount.ok()) {
     return FlagError("camera", "must be down or forward, got '" + FLAGS_camera + "'");
   }
+  settings.T_v_c = CameraExtrinsic(*mount);
   if (!(FLAGS_footprint > 0.0 && std::isfinite(FLAGS_footprint))) {
     return FlagError("footprint", "must be > 0 (metres), got " + FormatNumber(FLAGS_footprint));
   }

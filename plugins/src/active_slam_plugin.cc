@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "oasis/planning/camera_mount.h"
 #include "oasis/planning/saliency_gp_fit.h"
 
 namespace oasis {
@@ -109,17 +110,9 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
                                                 (attitude_sigma * attitude_sigma))
                               : Eigen::Matrix2d::Zero();
   OASIS_ASSIGN_OR_RETURN(const std::string camera, config.GetString("camera", "down"));
-  if (camera == "down") {
-    T_v_c_ = Pose3(Eigen::Vector3d::Zero(),
-                   Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())));
-  } else if (camera == "forward") {
-    // Optical axis along the vehicle's x, image x along −y, image y along −z.
-    Eigen::Matrix3d R_v_c;
-    R_v_c << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-    T_v_c_ = Pose3(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_v_c));
-  } else {
-    return InvalidArgumentError("config key 'camera': expected down or forward, got '" + camera + "'");
-  }
+  const StatusOr<CameraMount> mount = ParseCameraMount(camera);
+  if (!mount.ok()) return mount.status().WithContext("config key 'camera'");
+  T_v_c_ = CameraExtrinsic(*mount);
   if (config.Has("region")) {
     OASIS_ASSIGN_OR_RETURN(const std::string region, config.GetString("region"));
     OASIS_ASSIGN_OR_RETURN(region_, ParseNumbers("region", region, 4));

@@ -5,14 +5,12 @@
 #include "oasis/factors/attitude_factor.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/depth_factor.h"
+#include "oasis/planning/camera_mount.h"
 #include "oasis/planning/saliency_gp_fit.h"
 
 namespace oasis::testing {
 
-Pose3 DownLookingCamera() {
-  return Pose3(Eigen::Vector3d::Zero(),
-               Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())));
-}
+Pose3 DownLookingCamera() { return CameraExtrinsic(CameraMount::kDown); }
 
 Matrix6d OdometryInformation() {
   Vector6d sigma;
