@@ -77,7 +77,7 @@ DEFINE_string(camera, "down",
 DEFINE_double(footprint, 2.5,
               "a keyframe can register with a virtual pose closer than this, metres");
 DEFINE_string(odometry_sigma, "0.05,0.05,0.01,0.002,0.002,0.01",
-              "odometry noise sx,sy,sz (m),sroll,spitch,syaw (rad) per step of --spacing metres");
+              "odometry noise sx,sy,sz (m),sroll,spitch,syaw (rad) per step of --keyframe_spacing metres");
 DEFINE_string(registration_sigma, "0.02,0.02,0.01",
               "camera registration noise: azimuth, elevation, rotation (each axis), radians");
 DEFINE_double(depth_sigma, 0.0,
@@ -504,6 +504,7 @@ int Run() {
   problem.T_v_c = settings.T_v_c;
   problem.footprint_radius = FLAGS_footprint;
   problem.odometry_information = settings.odometry_information;
+  problem.odometry_step_length = FLAGS_keyframe_spacing;
   problem.registration_information = settings.registration_information;
   problem.depth_information = settings.depth_information;
   problem.attitude_information = settings.attitude_information;

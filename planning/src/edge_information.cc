@@ -100,7 +100,8 @@ StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3&
     OASIS_ASSIGN_OR_RETURN(
         const RelativePoseFactor odometry,
         RelativePoseFactor::Create(previous.Inverse() * pose,
-                                   problem.odometry_information * (spacing / std::max(step, 1e-9))));
+                                   problem.odometry_information *
+                                       (problem.odometry_step_length / std::max(step, 1e-9))));
     OASIS_RETURN_IF_ERROR(
         blocks.Add(odometry, {PoseReference::EdgePose(k - 1), here}, {&previous, &pose}, 1.0));
 

@@ -56,6 +56,8 @@ Status PlanningProblem::Validate() const {
     message << "PlanningProblem.saliency and link_model must be set";
   } else if (!(footprint_radius > 0.0 && std::isfinite(footprint_radius))) {
     message << "PlanningProblem.footprint_radius must be positive, got " << footprint_radius;
+  } else if (!(odometry_step_length > 0.0 && std::isfinite(odometry_step_length))) {
+    message << "PlanningProblem.odometry_step_length must be positive, got " << odometry_step_length;
   } else if (!IsPositiveDefinite(odometry_information)) {
     message << "PlanningProblem.odometry_information must be symmetric positive definite";
   } else if (!IsPositiveDefinite(registration_information)) {
@@ -65,10 +67,16 @@ Status PlanningProblem::Validate() const {
   } else if (!attitude_information.isZero(0.0) && !IsPositiveDefinite(attitude_information)) {
     message << "PlanningProblem.attitude_information must be zero or positive definite";
   } else {
+    Eigen::Vector3d previous = snapshot->position(*snapshot->IndexOf(current_node));
     for (size_t k = 0; k < lookahead.size(); ++k) {
-      const Status pose = CheckPose(lookahead[k], "PlanningProblem.lookahead[" +
-                                                      std::to_string(k) + "]");
-      if (!pose.ok()) return pose;
+      const std::string field = "PlanningProblem.lookahead[" + std::to_string(k) + "]";
+      OASIS_RETURN_IF_ERROR(CheckPose(lookahead[k], field));
+      if ((lookahead[k].translation - previous).norm() < 1e-6) {
+        return InvalidArgumentError(field + " coincides with the pose before it (" +
+                                    (k == 0 ? std::string("the current node") : "lookahead[" +
+                                     std::to_string(k - 1) + "]") + "): the chain needs steps");
+      }
+      previous = lookahead[k].translation;
     }
     OASIS_RETURN_IF_ERROR(CheckPose(T_v_c, "PlanningProblem.T_v_c"));
     return region.Validate();

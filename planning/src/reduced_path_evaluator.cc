@@ -77,10 +77,12 @@ Status ReducedPathEvaluator::CoverTargets(const std::vector<int>& targets) const
   }
   if (!missing.empty() || joint_covariance_.size() == 0) {
     const InformationSnapshot& snapshot = *covariance_->snapshot();
-    cached_targets_.insert(cached_targets_.end(), missing.begin(), missing.end());
+    std::vector<int> targets = cached_targets_;
+    targets.insert(targets.end(), missing.begin(), missing.end());
     std::vector<NodeId> ids = {snapshot.node_id(current_index_)};
-    for (int t : cached_targets_) ids.push_back(snapshot.node_id(t));
+    for (int t : targets) ids.push_back(snapshot.node_id(t));
     OASIS_ASSIGN_OR_RETURN(joint_covariance_, covariance_->JointMarginal(ids));
+    cached_targets_ = std::move(targets);  // only once the covariance is there
     cache_slot_[current_index_] = 0;
     for (size_t k = 0; k < cached_targets_.size(); ++k) cache_slot_[cached_targets_[k]] = k + 1;
   }

@@ -274,7 +274,9 @@ bool RrgPlanner::AdmitAtVertex(int index) {
     }
   }
   vertex.candidates.push_back(index);
-  // β: drop the costliest revisit candidates beyond the limit.
+  // β: drop the costliest revisit candidates beyond the limit — not at the goal, which has no
+  // edges out (nothing to save) and where selection ranks U ≤ U_upper before cost.
+  if (candidates_[index].vertex == goal_vertex_) return !candidates_[index].pruned;
   std::vector<int> alive;
   for (int c : vertex.candidates) {
     if (!candidates_[c].pruned && !candidates_[c].explores()) alive.push_back(c);
@@ -308,8 +310,7 @@ PlanResult RrgPlanner::MakeResult(PlannerStatus status) const {
   const Candidate& explore = candidates_[explore_candidate_];
   result.explore_uncertainty = explore.uncertainty;
   result.explore_cost = explore.cost;
-  // Step 2: revisit only if it beats exploring. A pruned best was beaten at its vertex only by
-  // candidates whose descendants reach the goal too, so the alive best is kept current.
+  // Step 2: revisit only if it beats exploring.
   int selected = explore_candidate_;
   if (best_candidate_ >= 0 && candidates_[best_candidate_].cost < explore.cost) {
     selected = best_candidate_;
@@ -348,11 +349,20 @@ StatusOr<PlanResult> RrgPlanner::Solve(const TerminationCondition& condition) {
   TerminationCondition running = condition;
   running.Start();
   solve_start_ = TerminationCondition::Clock::now();
-  if (!initialized_) OASIS_RETURN_IF_ERROR(Initialize());
+  // A failure leaves the roadmap half-built: the event is dropped (Setup is needed again).
+  auto failed = [this](const Status& status) {
+    Clear();
+    return status.WithContext("planning event dropped");
+  };
+  if (!initialized_) {
+    const Status initialized = Initialize();
+    if (!initialized.ok()) return failed(initialized);
+  }
   int iterations = 0;
   std::string reason;
   while ((reason = running.Reason(iterations)).empty()) {
-    OASIS_RETURN_IF_ERROR(Iterate());
+    const Status iterated = Iterate();
+    if (!iterated.ok()) return failed(iterated);
     ++iterations;
   }
   stats_.iterations += iterations;

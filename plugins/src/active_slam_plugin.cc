@@ -46,16 +46,9 @@ StatusOr<Eigen::MatrixXd> InformationFromSigmas(const std::string& key,
 }  // namespace
 
 Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
-  // Every setting starts from its default, so a failed Initialize leaves nothing behind.
-  planner_options_ = RrgPlannerOptions();
-  budget_ms_ = 1000.0;
-  iterations_ = 0;
-  gp_options_ = SaliencyGpOptions();
-  fit_gp_ = true;
-  footprint_ = 1.5;
-  region_.clear();
-  region_margin_ = 2.0;
-  RrgPlannerOptions& o = planner_options_;
+  // Parsed into a fresh copy from the defaults: a failed Initialize changes nothing.
+  Settings settings;
+  RrgPlannerOptions& o = settings.planner;
   OASIS_ASSIGN_OR_RETURN(o.alpha, config.GetDouble("alpha", o.alpha));
   OASIS_ASSIGN_OR_RETURN(o.uncertainty_threshold, config.GetDouble("threshold", o.uncertainty_threshold));
   OASIS_ASSIGN_OR_RETURN(o.max_revisit_distance, config.GetDouble("d_upper", o.max_revisit_distance));
@@ -70,32 +63,33 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   o.seed = static_cast<std::uint32_t>(seed);
   OASIS_RETURN_IF_ERROR(o.Validate());
 
-  OASIS_ASSIGN_OR_RETURN(budget_ms_, config.GetDouble("budget_ms", budget_ms_));
-  OASIS_ASSIGN_OR_RETURN(iterations_, config.GetInt("iterations", iterations_));
-  if (budget_ms_ < 0.0 || iterations_ < 0 || (budget_ms_ == 0.0 && iterations_ == 0)) {
+  OASIS_ASSIGN_OR_RETURN(settings.budget_ms, config.GetDouble("budget_ms", settings.budget_ms));
+  OASIS_ASSIGN_OR_RETURN(settings.iterations, config.GetInt("iterations", settings.iterations));
+  if (settings.budget_ms < 0.0 || settings.iterations < 0 || (settings.budget_ms == 0.0 && settings.iterations == 0)) {
     return InvalidArgumentError(
         "config keys 'budget_ms' and 'iterations': need a positive time or iteration budget");
   }
 
-  gp_options_.keyframe_spacing = o.pose_spacing;
-  OASIS_ASSIGN_OR_RETURN(gp_options_.trackline_spacing,
-                         config.GetDouble("trackline_spacing", gp_options_.trackline_spacing));
-  OASIS_ASSIGN_OR_RETURN(gp_options_.survey_heading,
-                         config.GetDouble("survey_heading", gp_options_.survey_heading));
-  OASIS_RETURN_IF_ERROR(gp_options_.Validate());
-  OASIS_ASSIGN_OR_RETURN(fit_gp_, config.GetBool("fit_gp", fit_gp_));
+  OASIS_ASSIGN_OR_RETURN(settings.gp.keyframe_spacing,
+                         config.GetDouble("keyframe_spacing", settings.gp.keyframe_spacing));
+  OASIS_ASSIGN_OR_RETURN(settings.gp.trackline_spacing,
+                         config.GetDouble("trackline_spacing", settings.gp.trackline_spacing));
+  OASIS_ASSIGN_OR_RETURN(settings.gp.survey_heading,
+                         config.GetDouble("survey_heading", settings.gp.survey_heading));
+  OASIS_RETURN_IF_ERROR(settings.gp.Validate());
+  OASIS_ASSIGN_OR_RETURN(settings.fit_gp, config.GetBool("fit_gp", settings.fit_gp));
 
-  OASIS_ASSIGN_OR_RETURN(footprint_, config.GetDouble("footprint", footprint_));
+  OASIS_ASSIGN_OR_RETURN(settings.footprint, config.GetDouble("footprint", settings.footprint));
   OASIS_ASSIGN_OR_RETURN(const std::string odometry,
                          config.GetString("odometry_sigma", "0.05,0.05,0.01,0.002,0.002,0.01"));
   OASIS_ASSIGN_OR_RETURN(const auto odometry_sigmas, ParseNumbers("odometry_sigma", odometry, 6));
-  OASIS_ASSIGN_OR_RETURN(odometry_information_, InformationFromSigmas("odometry_sigma", odometry_sigmas));
+  OASIS_ASSIGN_OR_RETURN(settings.odometry_information, InformationFromSigmas("odometry_sigma", odometry_sigmas));
   OASIS_ASSIGN_OR_RETURN(const std::string registration,
                          config.GetString("registration_sigma", "0.02,0.02,0.01"));
   OASIS_ASSIGN_OR_RETURN(const auto registration_sigmas,
                          ParseNumbers("registration_sigma", registration, 3));
   OASIS_ASSIGN_OR_RETURN(
-      registration_information_,
+      settings.registration_information,
       InformationFromSigmas("registration_sigma",
                             {registration_sigmas[0], registration_sigmas[1], registration_sigmas[2],
                              registration_sigmas[2], registration_sigmas[2]}));
@@ -104,20 +98,21 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   if (depth_sigma < 0.0 || attitude_sigma < 0.0) {
     return InvalidArgumentError("config keys 'depth_sigma' and 'attitude_sigma' must be >= 0");
   }
-  depth_information_ = depth_sigma > 0.0 ? 1.0 / (depth_sigma * depth_sigma) : 0.0;
-  attitude_information_ = attitude_sigma > 0.0
+  settings.depth_information = depth_sigma > 0.0 ? 1.0 / (depth_sigma * depth_sigma) : 0.0;
+  settings.attitude_information = attitude_sigma > 0.0
                               ? Eigen::Matrix2d(Eigen::Matrix2d::Identity() /
                                                 (attitude_sigma * attitude_sigma))
                               : Eigen::Matrix2d::Zero();
   OASIS_ASSIGN_OR_RETURN(const std::string camera, config.GetString("camera", "down"));
   const StatusOr<CameraMount> mount = ParseCameraMount(camera);
   if (!mount.ok()) return mount.status().WithContext("config key 'camera'");
-  T_v_c_ = CameraExtrinsic(*mount);
+  settings.T_v_c = CameraExtrinsic(*mount);
   if (config.Has("region")) {
     OASIS_ASSIGN_OR_RETURN(const std::string region, config.GetString("region"));
-    OASIS_ASSIGN_OR_RETURN(region_, ParseNumbers("region", region, 4));
+    OASIS_ASSIGN_OR_RETURN(settings.region, ParseNumbers("region", region, 4));
   }
-  OASIS_ASSIGN_OR_RETURN(region_margin_, config.GetDouble("region_margin", region_margin_));
+  OASIS_ASSIGN_OR_RETURN(settings.region_margin, config.GetDouble("region_margin", settings.region_margin));
+  settings_ = std::move(settings);
   return Status::Ok();
 }
 
@@ -133,9 +128,9 @@ Status ActiveSlamPlugin::OnSnapshot(std::shared_ptr<const InformationSnapshot> s
     positions.push_back(snapshot->position(i));
     saliency.push_back(s);
   }
-  SaliencyGpOptions options = gp_options_;
-  if (fit_gp_ && positions.size() >= 2) {
-    OASIS_ASSIGN_OR_RETURN(options, FitSaliencyGpHyperparameters(gp_options_, positions, saliency,
+  SaliencyGpOptions options = settings_.gp;
+  if (settings_.fit_gp && positions.size() >= 2) {
+    OASIS_ASSIGN_OR_RETURN(options, FitSaliencyGpHyperparameters(settings_.gp, positions, saliency,
                                                                  SaliencyGpFitOptions{}));
   }
   OASIS_ASSIGN_OR_RETURN(SaliencyGp gp, SaliencyGp::Create(options));
@@ -152,10 +147,10 @@ Status ActiveSlamPlugin::RecordRegistrationAttempt(double target_saliency,
 
 SurveyRegion ActiveSlamPlugin::RegionFor(const Pose3& current) const {
   SurveyRegion region;
-  if (region_.size() == 4) {
-    region.origin = Eigen::Vector3d(region_[0], region_[1], current.translation.z());
-    region.length_u = region_[2];
-    region.length_v = region_[3];
+  if (settings_.region.size() == 4) {
+    region.origin = Eigen::Vector3d(settings_.region[0], settings_.region[1], current.translation.z());
+    region.length_u = settings_.region[2];
+    region.length_v = settings_.region[3];
     return region;
   }
   Eigen::Vector2d low = current.translation.head<2>(), high = low;
@@ -163,8 +158,8 @@ SurveyRegion ActiveSlamPlugin::RegionFor(const Pose3& current) const {
     low = low.cwiseMin(snapshot_->position(i).head<2>());
     high = high.cwiseMax(snapshot_->position(i).head<2>());
   }
-  low.array() -= region_margin_;
-  high.array() += region_margin_;
+  low.array() -= settings_.region_margin;
+  high.array() += settings_.region_margin;
   region.origin = Eigen::Vector3d(low.x(), low.y(), current.translation.z());
   region.length_u = high.x() - low.x();
   region.length_v = high.y() - low.y();
@@ -184,23 +179,24 @@ StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(NodeId current_node,
   problem.region = RegionFor(snapshot_->mean(current));
   problem.saliency = saliency_;
   problem.link_model = link_model_;
-  problem.T_v_c = T_v_c_;
-  problem.footprint_radius = footprint_;
-  problem.odometry_information = odometry_information_;
-  problem.registration_information = registration_information_;
-  problem.depth_information = depth_information_;
-  problem.attitude_information = attitude_information_;
+  problem.T_v_c = settings_.T_v_c;
+  problem.footprint_radius = settings_.footprint;
+  problem.odometry_information = settings_.odometry_information;
+  problem.odometry_step_length = settings_.gp.keyframe_spacing;
+  problem.registration_information = settings_.registration_information;
+  problem.depth_information = settings_.depth_information;
+  problem.attitude_information = settings_.attitude_information;
   return problem;
 }
 
 StatusOr<PlanResult> ActiveSlamPlugin::Plan(NodeId current_node,
                                             const std::vector<Pose3>& lookahead) {
   OASIS_ASSIGN_OR_RETURN(PlanningProblem problem, MakeProblem(current_node, lookahead));
-  RrgPlanner planner(planner_options_);
+  RrgPlanner planner(settings_.planner);
   OASIS_RETURN_IF_ERROR(planner.Setup(std::move(problem)));
   std::vector<TerminationCondition> budget;
-  if (budget_ms_ > 0.0) budget.push_back(TerminationCondition::TimeBudgetMilliseconds(budget_ms_));
-  if (iterations_ > 0) budget.push_back(TerminationCondition::Iterations(iterations_));
+  if (settings_.budget_ms > 0.0) budget.push_back(TerminationCondition::TimeBudgetMilliseconds(settings_.budget_ms));
+  if (settings_.iterations > 0) budget.push_back(TerminationCondition::Iterations(settings_.iterations));
   return planner.Solve(TerminationCondition::AnyOf(budget));
 }
 

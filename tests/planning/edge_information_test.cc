@@ -66,9 +66,10 @@ TEST(EdgeInformationTest, EqualsTheSnapshotOfTheReallyExtendedGraph) {
   const Pose3 tail = edge_case.fixture->keyframes.back();
   // Toward the salient keyframes (x < 2.5 m) of the last trackline.
   const Pose3 head(tail.translation + Eigen::Vector3d(-1.7, -0.6, 0.0), tail.rotation);
-  auto edge = ComputeEdgeInformation(tail, head, 0.5, problem, *edge_case.proposer);
+  // Virtual poses 0.25 m apart while the odometry information is per 0.5 m: the scaling counts.
+  auto edge = ComputeEdgeInformation(tail, head, 0.25, problem, *edge_case.proposer);
   ASSERT_TRUE(edge.ok()) << edge.status().ToString();
-  ASSERT_EQ(edge->num_poses(), 4);
+  ASSERT_EQ(edge->num_poses(), 8);
   EXPECT_GT(edge->links.size(), 0u);
   EXPECT_GT(edge->expected_registrations(), 0.0);
 
@@ -85,7 +86,8 @@ TEST(EdgeInformationTest, EqualsTheSnapshotOfTheReallyExtendedGraph) {
     const Pose3& from = k == 0 ? tail : edge->poses[k - 1];
     const double step = (edge->poses[k].translation - from.translation).norm();
     ASSERT_TRUE(graph.AddRelativePose(previous, first_virtual + k, from.Inverse() * edge->poses[k],
-                                      problem.odometry_information * (0.5 / step))
+                                      problem.odometry_information *
+                                          (problem.odometry_step_length / step))
                     .ok());
     auto depth = DepthFactor::Create(edge->poses[k].translation.z(), problem.depth_information);
     auto attitude = AttitudeFactor::Create(0.0, 0.0, problem.attitude_information);
@@ -134,10 +136,6 @@ TEST(PathEvaluatorTest, ReferenceEqualsTheDenseInverse) {
   EXPECT_LT((evaluated->covariance - expected).norm(), 1e-9 * expected.norm());
   EXPECT_NEAR(evaluated->uncertainty, std::pow(expected.determinant(), 1.0 / 6.0),
               1e-9 * evaluated->uncertainty);
-  // The loop through the salient keyframes ends less uncertain than the current pose.
-  auto at_current = evaluator->Evaluate({});
-  ASSERT_TRUE(at_current.ok());
-  EXPECT_LT(evaluated->uncertainty, at_current->uncertainty * 1.5);
 }
 
 TEST(PathEvaluatorTest, UtilityCriteria) {

@@ -11,8 +11,21 @@ namespace {
 
 // Random walks over a few edges near the salient keyframes must give the same terminating
 // covariance as the reference evaluator's whole-map factorization.
-TEST(ReducedPathEvaluatorTest, EqualsTheReferenceEvaluator) {
+class ReducedPathEvaluatorTest : public ::testing::TestWithParam<bool> {};
+
+// With GetParam(), the salient keyframes are fixed (their rows leave the reduced state).
+TEST_P(ReducedPathEvaluatorTest, EqualsTheReferenceEvaluator) {
   auto fixture = testing::MakeSurveyFixture();
+  if (GetParam()) {
+    for (int i = 0; i < static_cast<int>(fixture->keyframes.size()) - 1; ++i) {
+      if (fixture->saliency[i] > 0.5) {
+        ASSERT_TRUE(fixture->graph.SetFixed(i).ok());
+      }
+    }
+    auto snapshot = fixture->graph.TakeSnapshot();
+    ASSERT_TRUE(snapshot.ok());
+    fixture->problem.snapshot = *snapshot;
+  }
   const PlanningProblem& problem = fixture->problem;
   auto covariance = CovarianceRecovery::Create(problem.snapshot);
   ASSERT_TRUE(covariance.ok());
@@ -61,7 +74,9 @@ TEST(ReducedPathEvaluatorTest, EqualsTheReferenceEvaluator) {
   EXPECT_GT(links, 10);  // the walks do register with keyframes
 }
 
-TEST(ReducedPathEvaluatorTest, RefusesAFixedCurrentNode) {
+INSTANTIATE_TEST_SUITE_P(FreeAndFixedTargets, ReducedPathEvaluatorTest, ::testing::Bool());
+
+TEST(ReducedPathEvaluatorRefusalTest, RefusesAFixedCurrentNode) {
   auto fixture = testing::MakeSurveyFixture();
   ASSERT_TRUE(fixture->graph.SetFixed(5).ok());
   auto snapshot = fixture->graph.TakeSnapshot();

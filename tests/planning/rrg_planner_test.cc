@@ -83,10 +83,63 @@ TEST(RrgPlannerTest, IterationBudgetIsRespectedAndStatsAreFilled) {
   EXPECT_LE(result->stats.seconds_to_best, result->stats.total_seconds);
   EXPECT_GT(result->explore_uncertainty, 0.0);
   EXPECT_FALSE(result->path.empty());
-  // Anytime: a second Solve continues the same event.
+  // Anytime: a second Solve continues the same event, exactly as one longer Solve would.
   auto more = planner.Solve(TerminationCondition::Iterations(5));
   ASSERT_TRUE(more.ok());
   EXPECT_EQ(more->stats.iterations, 20);
+  RrgPlanner at_once(SmallEventOptions());
+  ASSERT_TRUE(at_once.Setup(fixture->problem).ok());
+  auto whole = at_once.Solve(TerminationCondition::Iterations(20));
+  ASSERT_TRUE(whole.ok());
+  EXPECT_EQ(whole->stats.candidates_propagated, more->stats.candidates_propagated);
+  EXPECT_EQ(whole->predicted_uncertainty, more->predicted_uncertainty);
+  EXPECT_EQ(whole->path.size(), more->path.size());
+}
+
+// After an event, the pruning rules hold for every kept candidate: d ≤ d_upper, at most β
+// revisits per vertex (but the goal), and no kept revisit dominated by another at its vertex.
+TEST(RrgPlannerTest, KeptCandidatesObeyThePruningRules) {
+  auto fixture = MakeSurveyFixture();
+  RrgPlannerOptions options = SmallEventOptions();
+  options.max_candidates_per_vertex = 3;
+  options.max_revisit_distance = 8.0;
+  RrgPlanner planner(options);
+  ASSERT_TRUE(planner.Setup(fixture->problem).ok());
+  ASSERT_TRUE(planner.Solve(TerminationCondition::Iterations(20)).ok());
+  const CandidateTree& candidates = planner.candidates();
+  const Roadmap& roadmap = planner.roadmap();
+  int kept_revisits = 0;
+  for (int v = 0; v < roadmap.num_vertices(); ++v) {
+    std::vector<int> kept;
+    for (int c : roadmap.vertex(v).candidates) {
+      if (!candidates[c].pruned && !candidates[c].explores()) kept.push_back(c);
+    }
+    kept_revisits += static_cast<int>(kept.size());
+    const bool goal =
+        roadmap.vertex(v).chain_index == static_cast<int>(fixture->problem.lookahead.size());
+    if (!goal) {
+      EXPECT_LE(kept.size(), 3u) << "vertex " << v;
+    }
+    for (int a : kept) {
+      EXPECT_LE(candidates[a].revisit_distance, 8.0);
+      for (int b : kept) {
+        if (a == b) continue;
+        const bool dominates = candidates[b].uncertainty <= candidates[a].uncertainty &&
+                               candidates[b].revisit_distance <= candidates[a].revisit_distance;
+        EXPECT_FALSE(dominates) << "candidate " << b << " dominates " << a << " at vertex " << v;
+      }
+    }
+  }
+  EXPECT_GT(kept_revisits, 10);  // the rules were exercised
+}
+
+TEST(RrgPlannerTest, RefusesALookaheadWithoutSteps) {
+  auto fixture = MakeSurveyFixture();
+  RrgPlanner planner(SmallEventOptions());
+  PlanningProblem problem = fixture->problem;
+  problem.lookahead.insert(problem.lookahead.begin(), fixture->keyframes.back());
+  const Status status = planner.Setup(problem);
+  EXPECT_NE(status.message().find("lookahead[0]"), std::string::npos) << status.message();
 }
 
 TEST(RrgPlannerTest, SameSeedAndIterationsGiveTheSamePlan) {

@@ -112,6 +112,7 @@ std::unique_ptr<SurveyFixture> MakeSurveyFixture(const SurveyFixtureOptions& opt
   problem.T_v_c = DownLookingCamera();
   problem.footprint_radius = options.footprint_radius;
   problem.odometry_information = OdometryInformation();
+  problem.odometry_step_length = options.keyframe_spacing;
   problem.registration_information = RegistrationInformation();
   problem.depth_information = 1e4;
   problem.attitude_information = Eigen::Matrix2d::Identity() * 1e5;

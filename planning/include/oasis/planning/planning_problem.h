@@ -49,9 +49,11 @@ struct PlanningProblem {
   // A past keyframe can register with a virtual pose when their positions are closer than this
   // (in the region's plane), metres, > 0.
   double footprint_radius = 1.0;
-  // Information of one odometry step of keyframe_spacing metres (order x y z θx θy θz); a step of
-  // s metres gets keyframe_spacing/s times it (noise variance grows with distance).
+  // Information of one odometry step of odometry_step_length metres (order x y z θx θy θz); a
+  // step of s metres gets odometry_step_length/s times it (noise variance grows with distance),
+  // so the prediction does not depend on how finely a path is cut into virtual poses.
   Matrix6d odometry_information = Matrix6d::Identity();
+  double odometry_step_length = 0.5;  // metres, > 0 (the keyframe spacing Δd)
   // Information of a 5-DOF registration (azimuth, elevation, rotation).
   Eigen::Matrix<double, 5, 5> registration_information = Eigen::Matrix<double, 5, 5>::Identity();
   // Depth and attitude (roll, pitch) information at every virtual pose, as the robot will have

@@ -11,7 +11,9 @@
 //     Σ_term = [(R + Σ_{cT}⁻¹ ⊕ 0)⁻¹]_{x_last}.
 // Σ_{cT} comes from one event-wide cache of joint covariances of c and every keyframe the
 // roadmap's edges link to, recovered from the snapshot's factorization when new targets appear.
-// Equal to ReferencePathEvaluator (the tests check 1e-9).
+// Equal to ReferencePathEvaluator (the tests check 1e-9). The per-candidate cost does not depend
+// on the map's size n, but grows with the number of keyframes the candidate registers with; the
+// joint covariance cache is recomputed whole when new targets appear (a cost that grows with n).
 #pragma once
 
 #include <memory>

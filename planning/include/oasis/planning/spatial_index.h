@@ -21,7 +21,10 @@ class SpatialIndex {
   std::vector<int> WithinRadius(const Eigen::Vector3d& point, double radius) const;
 
  private:
-  static long long Key(long long i, long long j) { return (i << 32) ^ (j & 0xffffffffLL); }
+  static long long Key(long long i, long long j) {
+    return static_cast<long long>((static_cast<unsigned long long>(i) << 32) ^
+                                  (static_cast<unsigned long long>(j) & 0xffffffffULL));
+  }
 
   SurveyRegion region_;
   double cell_;

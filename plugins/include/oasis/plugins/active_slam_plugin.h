@@ -9,6 +9,7 @@
 // RecordRegistrationAttempt, so the plugin learns g(S_Lt, S_Lv) itself.
 //
 // Config keys (all optional; defaults in brackets):
+//   survey:  keyframe_spacing (Δd: the GP's along-track unit and the odometry step) [0.5]
 //   planner: alpha [0.9], threshold (U_upper) [0.01], d_upper [40], beta [20], max_edge [2],
 //            near_radius [3], spacing (Δd) [0.5], links (n_plink) [2], min_link_probability [0.1],
 //            seed [1]
@@ -51,26 +52,30 @@ class ActiveSlamPlugin final : public Plugin {
   const LinkModel& link_model() const { return *link_model_; }
   std::shared_ptr<const SaliencyGp> saliency() const { return saliency_; }
   std::shared_ptr<const InformationSnapshot> snapshot() const { return snapshot_; }
-  const RrgPlannerOptions& planner_options() const { return planner_options_; }
+  const RrgPlannerOptions& planner_options() const { return settings_.planner; }
 
  private:
   StatusOr<PlanningProblem> MakeProblem(NodeId current_node,
                                         const std::vector<Pose3>& lookahead) const;
   SurveyRegion RegionFor(const Pose3& current) const;
 
-  RrgPlannerOptions planner_options_;
-  double budget_ms_ = 1000.0;
-  int iterations_ = 0;
-  SaliencyGpOptions gp_options_;
-  bool fit_gp_ = true;
-  double footprint_ = 1.5;
-  Matrix6d odometry_information_ = Matrix6d::Identity();
-  Eigen::Matrix<double, 5, 5> registration_information_ = Eigen::Matrix<double, 5, 5>::Identity();
-  double depth_information_ = 0.0;
-  Eigen::Matrix2d attitude_information_ = Eigen::Matrix2d::Zero();
-  Pose3 T_v_c_;
-  std::vector<double> region_;  // x0, y0, length_u, length_v; empty: the keyframes' box
-  double region_margin_ = 2.0;
+  // Everything Initialize reads from the config (defaults as listed above).
+  struct Settings {
+    RrgPlannerOptions planner;
+    double budget_ms = 1000.0;
+    int iterations = 0;
+    SaliencyGpOptions gp;
+    bool fit_gp = true;
+    double footprint = 1.5;
+    Matrix6d odometry_information = Matrix6d::Identity();
+    Eigen::Matrix<double, 5, 5> registration_information = Eigen::Matrix<double, 5, 5>::Identity();
+    double depth_information = 0.0;
+    Eigen::Matrix2d attitude_information = Eigen::Matrix2d::Zero();
+    Pose3 T_v_c;
+    std::vector<double> region;  // x0, y0, length_u, length_v; empty: the keyframes' box
+    double region_margin = 2.0;
+  };
+  Settings settings_;
 
   std::shared_ptr<LinkModel> link_model_ = std::make_shared<LinkModel>();
   std::shared_ptr<const SaliencyGp> saliency_;
