@@ -97,6 +97,9 @@ DEFINE_double(spacing, 0.5, "spacing of virtual poses along edges, metres");
 DEFINE_int32(links, 2, "registrations proposed per virtual pose");
 DEFINE_double(min_link_probability, 0.1, "registrations less likely than this are not counted");
 DEFINE_string(utility, "det", "utility: det (D-optimality, det^(1/6)) or trace (A-optimality)");
+DEFINE_string(evaluator, "reduced",
+              "candidate evaluation: reduced (exact, per-candidate cost independent of the map) or "
+              "reference (exact, a sparse Cholesky of the whole path information per candidate)");
 
 namespace oasis {
 namespace {
@@ -219,6 +222,13 @@ StatusOr<Settings> SettingsFromFlags() {
     planner.utility = UtilityCriterion::kTrace;
   } else {
     return FlagError("utility", "must be det or trace, got '" + FLAGS_utility + "'");
+  }
+  if (FLAGS_evaluator == "reduced") {
+    planner.evaluator = RrgPlannerOptions::Evaluator::kReduced;
+  } else if (FLAGS_evaluator == "reference") {
+    planner.evaluator = RrgPlannerOptions::Evaluator::kReference;
+  } else {
+    return FlagError("evaluator", "must be reduced or reference, got '" + FLAGS_evaluator + "'");
   }
   settings.auto_threshold = FLAGS_threshold == "auto";
   if (!settings.auto_threshold) {

@@ -2,7 +2,7 @@
 // iteration budget, and refused inputs (exit 1, the line or id named, nothing written).
 //
 // The survey is small (3 tracklines × 13 keyframes 0.5 m apart, as tests/testing/survey_fixture)
-// and the budgets short, because the planner's reference evaluator factorizes per candidate.
+// and the budgets short, so that the whole file runs in a few seconds.
 #include <gtest/gtest.h>
 
 #include <cmath>
