@@ -68,23 +68,47 @@ ReducedPathEvaluator::ReducedPathEvaluator(const CovarianceRecovery* covariance,
       criterion_(criterion),
       cache_slot_(covariance->snapshot()->num_nodes(), -1) {}
 
+// Grows the cache by one block column Σ_{*t} = Λ⁻¹ E_t per new target (one solve each): its rows
+// at the current pose and at every cached or new target are the new covariance blocks.
 Status ReducedPathEvaluator::CoverTargets(const std::vector<int>& targets) const {
+  const InformationSnapshot& snapshot = *covariance_->snapshot();
+  if (joint_covariance_.size() == 0) {
+    OASIS_ASSIGN_OR_RETURN(const Matrix6d current,
+                           covariance_->Marginal(snapshot.node_id(current_index_)));
+    joint_covariance_ = current;
+    cache_slot_[current_index_] = 0;
+  }
   std::vector<int> missing;
   for (int t : targets) {
     if (cache_slot_[t] < 0 && std::find(missing.begin(), missing.end(), t) == missing.end()) {
       missing.push_back(t);
     }
   }
-  if (!missing.empty() || joint_covariance_.size() == 0) {
-    const InformationSnapshot& snapshot = *covariance_->snapshot();
-    std::vector<int> targets = cached_targets_;
-    targets.insert(targets.end(), missing.begin(), missing.end());
-    std::vector<NodeId> ids = {snapshot.node_id(current_index_)};
-    for (int t : targets) ids.push_back(snapshot.node_id(t));
-    OASIS_ASSIGN_OR_RETURN(joint_covariance_, covariance_->JointMarginal(ids));
-    cached_targets_ = std::move(targets);  // only once the covariance is there
-    cache_slot_[current_index_] = 0;
-    for (size_t k = 0; k < cached_targets_.size(); ++k) cache_slot_[cached_targets_[k]] = k + 1;
+  if (missing.empty()) return Status::Ok();
+  std::vector<Eigen::MatrixXd> columns;
+  for (int t : missing) {
+    OASIS_ASSIGN_OR_RETURN(Eigen::MatrixXd column, covariance_->BlockColumn(snapshot.node_id(t)));
+    columns.push_back(std::move(column));
+  }
+  // The cache's poses after growing: c, the cached targets, then the new ones.
+  std::vector<int> poses = {current_index_};
+  poses.insert(poses.end(), cached_targets_.begin(), cached_targets_.end());
+  const int old_size = static_cast<int>(poses.size());
+  poses.insert(poses.end(), missing.begin(), missing.end());
+  Eigen::MatrixXd grown(kBlock * poses.size(), kBlock * poses.size());
+  grown.topLeftCorner(kBlock * old_size, kBlock * old_size) = joint_covariance_;
+  for (size_t m = 0; m < missing.size(); ++m) {
+    const int slot = old_size + static_cast<int>(m);
+    for (size_t p = 0; p < poses.size(); ++p) {
+      const Matrix6d block = columns[m].middleRows<kBlock>(kBlock * poses[p]);  // Σ_{p, t}
+      grown.block<kBlock, kBlock>(kBlock * p, kBlock * slot) = block;
+      grown.block<kBlock, kBlock>(kBlock * slot, kBlock * p) = block.transpose();
+    }
+  }
+  joint_covariance_ = std::move(grown);
+  for (size_t m = 0; m < missing.size(); ++m) {
+    cached_targets_.push_back(missing[m]);
+    cache_slot_[missing[m]] = old_size + static_cast<int>(m);
   }
   return Status::Ok();
 }

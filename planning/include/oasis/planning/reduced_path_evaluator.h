@@ -13,7 +13,7 @@
 // roadmap's edges link to, recovered from the snapshot's factorization when new targets appear.
 // Equal to ReferencePathEvaluator (the tests check 1e-9). The per-candidate cost does not depend
 // on the map's size n, but grows with the number of keyframes the candidate registers with; the
-// joint covariance cache is recomputed whole when new targets appear (a cost that grows with n).
+// joint covariance cache grows by one sparse solve per new target (a cost that grows with n).
 #pragma once
 
 #include <memory>
