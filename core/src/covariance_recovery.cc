@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "oasis/core/cholmod_handles.h"
+
 namespace oasis {
 
 // CHOLMOD's workspace and the factor of Λ_r, freed in that order. Heap-allocated (through
@@ -32,16 +34,10 @@ namespace {
 
 using Index = SuiteSparse_long;
 
-struct SparseDeleter {
-  cholmod_common* common;
-  void operator()(cholmod_sparse* matrix) const { cholmod_l_free_sparse(&matrix, common); }
-};
-struct DenseDeleter {
-  cholmod_common* common;
-  void operator()(cholmod_dense* matrix) const { cholmod_l_free_dense(&matrix, common); }
-};
-using SparsePtr = std::unique_ptr<cholmod_sparse, SparseDeleter>;
-using DensePtr = std::unique_ptr<cholmod_dense, DenseDeleter>;
+using SparseDeleter = CholmodSparseDeleter;
+using DenseDeleter = CholmodDenseDeleter;
+using SparsePtr = CholmodSparsePtr;
+using DensePtr = CholmodDensePtr;
 
 using ConstDenseMap = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
 

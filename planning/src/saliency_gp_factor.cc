@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "oasis/core/cholmod_handles.h"
 #include "saliency_gp_internal.h"
 
 namespace oasis {
@@ -35,16 +36,10 @@ NeighbourGrid::NeighbourGrid(const std::vector<Eigen::Vector3d>& points, double 
 
 namespace {
 
-struct SparseDeleter {
-  cholmod_common* common;
-  void operator()(cholmod_sparse* matrix) const { cholmod_l_free_sparse(&matrix, common); }
-};
-struct DenseDeleter {
-  cholmod_common* common;
-  void operator()(cholmod_dense* matrix) const { cholmod_l_free_dense(&matrix, common); }
-};
-using SparsePtr = std::unique_ptr<cholmod_sparse, SparseDeleter>;
-using DensePtr = std::unique_ptr<cholmod_dense, DenseDeleter>;
+using SparseDeleter = CholmodSparseDeleter;
+using DenseDeleter = CholmodDenseDeleter;
+using SparsePtr = CholmodSparsePtr;
+using DensePtr = CholmodDensePtr;
 
 Status CholmodFailure(const char* step, const cholmod_common& common) {
   std::ostringstream message;
