@@ -34,10 +34,6 @@ namespace {
 
 using Index = SuiteSparse_long;
 
-using SparseDeleter = CholmodSparseDeleter;
-using DenseDeleter = CholmodDenseDeleter;
-using SparsePtr = CholmodSparsePtr;
-using DensePtr = CholmodDensePtr;
 
 using ConstDenseMap = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
 
@@ -46,16 +42,6 @@ ConstDenseMap AsEigen(const cholmod_dense& matrix) {
                        Eigen::OuterStride<>(matrix.d));
 }
 
-Status CholmodFailure(const char* step, const cholmod_common& common) {
-  std::ostringstream message;
-  message << "CHOLMOD " << step << " failed with status " << common.status;
-  switch (common.status) {
-    case CHOLMOD_OUT_OF_MEMORY: message << " (out of memory)"; break;
-    case CHOLMOD_TOO_LARGE: message << " (problem too large)"; break;
-    default: break;
-  }
-  return NumericalFailureError(message.str());
-}
 
 }  // namespace
 
@@ -108,9 +94,9 @@ StatusOr<CovarianceRecovery> CovarianceRecovery::Create(
   auto factorization = std::make_unique<Factorization>();
   cholmod_common* common = &factorization->common;
   const size_t dimension = kPoseTangentSize * free_nodes.size();
-  SparsePtr A(cholmod_l_allocate_sparse(dimension, dimension, num_entries, /*sorted=*/1,
+  CholmodSparsePtr A(cholmod_l_allocate_sparse(dimension, dimension, num_entries, /*sorted=*/1,
                                         /*packed=*/1, /*stype=*/1, CHOLMOD_REAL, common),
-              SparseDeleter{common});
+              CholmodSparseDeleter{common});
   if (A == nullptr) return CholmodFailure("allocation", *common);
   Index* column_start = static_cast<Index*>(A->p);
   Index* rows = static_cast<Index*>(A->i);
@@ -153,10 +139,10 @@ namespace {
 
 // The dense n_r × 6k matrix [E_{i_1} … E_{i_k}] of identity columns for the given reduced blocks
 // (a negative block, a fixed node, gives zero columns).
-DensePtr IdentityColumns(Index dimension, const std::vector<int>& blocks, cholmod_common* common) {
-  DensePtr columns(
+CholmodDensePtr IdentityColumns(Index dimension, const std::vector<int>& blocks, cholmod_common* common) {
+  CholmodDensePtr columns(
       cholmod_l_zeros(dimension, kPoseTangentSize * blocks.size(), CHOLMOD_REAL, common),
-      DenseDeleter{common});
+      CholmodDenseDeleter{common});
   if (columns == nullptr) return columns;
   double* x = static_cast<double*>(columns->x);
   const Index stride = static_cast<Index>(columns->d);
@@ -183,11 +169,11 @@ StatusOr<Eigen::MatrixXd> CovarianceRecovery::JointCovariance(
 
   cholmod_common* common = &factorization_->common;
   cholmod_factor* factor = factorization_->factor;
-  const DensePtr E = IdentityColumns(factor->n, blocks, common);
+  const CholmodDensePtr E = IdentityColumns(factor->n, blocks, common);
   if (E == nullptr) return CholmodFailure("allocation", *common);
-  const DensePtr PE(cholmod_l_solve(CHOLMOD_P, factor, E.get(), common), DenseDeleter{common});
+  const CholmodDensePtr PE(cholmod_l_solve(CHOLMOD_P, factor, E.get(), common), CholmodDenseDeleter{common});
   if (PE == nullptr) return CholmodFailure("permutation", *common);
-  const DensePtr Y(cholmod_l_solve(CHOLMOD_L, factor, PE.get(), common), DenseDeleter{common});
+  const CholmodDensePtr Y(cholmod_l_solve(CHOLMOD_L, factor, PE.get(), common), CholmodDenseDeleter{common});
   if (Y == nullptr) return CholmodFailure("forward substitution", *common);
   // Σ = Yᵀ Y, lower triangle by a symmetric rank update, mirrored so Σ is exactly symmetric.
   covariance.selfadjointView<Eigen::Lower>().rankUpdate(AsEigen(*Y).transpose());
@@ -218,9 +204,9 @@ StatusOr<Eigen::MatrixXd> CovarianceRecovery::BlockColumn(NodeId id) const {
 
   cholmod_common* common = &factorization_->common;
   cholmod_factor* factor = factorization_->factor;
-  const DensePtr E = IdentityColumns(factor->n, {reduced_block_[index]}, common);
+  const CholmodDensePtr E = IdentityColumns(factor->n, {reduced_block_[index]}, common);
   if (E == nullptr) return CholmodFailure("allocation", *common);
-  const DensePtr X(cholmod_l_solve(CHOLMOD_A, factor, E.get(), common), DenseDeleter{common});
+  const CholmodDensePtr X(cholmod_l_solve(CHOLMOD_A, factor, E.get(), common), CholmodDenseDeleter{common});
   if (X == nullptr) return CholmodFailure("solve", *common);
   const ConstDenseMap solution = AsEigen(*X);
   for (int i = 0; i < snapshot_->num_nodes(); ++i) {

@@ -36,22 +36,7 @@ NeighbourGrid::NeighbourGrid(const std::vector<Eigen::Vector3d>& points, double 
 
 namespace {
 
-using SparseDeleter = CholmodSparseDeleter;
-using DenseDeleter = CholmodDenseDeleter;
-using SparsePtr = CholmodSparsePtr;
-using DensePtr = CholmodDensePtr;
 
-Status CholmodFailure(const char* step, const cholmod_common& common) {
-  std::ostringstream message;
-  message << "CHOLMOD " << step << " of the saliency covariance failed with status "
-          << common.status;
-  switch (common.status) {
-    case CHOLMOD_OUT_OF_MEMORY: message << " (out of memory)"; break;
-    case CHOLMOD_TOO_LARGE: message << " (problem too large)"; break;
-    default: break;
-  }
-  return NumericalFailureError(message.str());
-}
 
 }  // namespace
 
@@ -101,16 +86,16 @@ StatusOr<std::unique_ptr<CovarianceFactor>> CovarianceFactor::Create(
 
   auto factor = std::make_unique<CovarianceFactor>();
   cholmod_common* common = &factor->common_;
-  SparsePtr A(cholmod_l_allocate_sparse(n, n, rows.size(), /*sorted=*/1, /*packed=*/1,
+  CholmodSparsePtr A(cholmod_l_allocate_sparse(n, n, rows.size(), /*sorted=*/1, /*packed=*/1,
                                         /*stype=*/1, CHOLMOD_REAL, common),
-              SparseDeleter{common});
-  if (A == nullptr) return CholmodFailure("allocation", *common);
+              CholmodSparseDeleter{common});
+  if (A == nullptr) return CholmodFailure("allocation of the saliency covariance", *common);
   std::copy(column_start.begin(), column_start.end(), static_cast<Index*>(A->p));
   std::copy(rows.begin(), rows.end(), static_cast<Index*>(A->i));
   std::copy(values.begin(), values.end(), static_cast<double*>(A->x));
 
   factor->factor_ = cholmod_l_analyze(A.get(), common);
-  if (factor->factor_ == nullptr) return CholmodFailure("analysis", *common);
+  if (factor->factor_ == nullptr) return CholmodFailure("analysis of the saliency covariance", *common);
   cholmod_l_factorize(A.get(), factor->factor_, common);
   if (common->status == CHOLMOD_NOT_POSDEF) {
     if (not_positive_definite != nullptr) *not_positive_definite = true;
@@ -125,7 +110,7 @@ StatusOr<std::unique_ptr<CovarianceFactor>> CovarianceFactor::Create(
                "KernelForm::kProduct";
     return NumericalFailureError(message.str());
   }
-  if (common->status < CHOLMOD_OK) return CholmodFailure("factorization", *common);
+  if (common->status < CHOLMOD_OK) return CholmodFailure("factorization of the saliency covariance", *common);
   const cholmod_factor& L = *factor->factor_;
   if (!L.is_super || !L.is_ll || L.xtype != CHOLMOD_REAL || L.itype != CHOLMOD_LONG) {
     return InternalError(
@@ -158,11 +143,11 @@ StatusOr<std::unique_ptr<CovarianceFactor>> CovarianceFactor::Create(
 
 Status CovarianceFactor::Solve(const Eigen::VectorXd& b, Eigen::VectorXd* x) {
   const Index n = size();
-  DensePtr B(cholmod_l_allocate_dense(n, 1, n, CHOLMOD_REAL, &common_), DenseDeleter{&common_});
-  if (B == nullptr) return CholmodFailure("allocation", common_);
+  CholmodDensePtr B(cholmod_l_allocate_dense(n, 1, n, CHOLMOD_REAL, &common_), CholmodDenseDeleter{&common_});
+  if (B == nullptr) return CholmodFailure("allocation of the saliency covariance", common_);
   std::copy(b.data(), b.data() + n, static_cast<double*>(B->x));
-  const DensePtr X(cholmod_l_solve(CHOLMOD_A, factor_, B.get(), &common_), DenseDeleter{&common_});
-  if (X == nullptr) return CholmodFailure("solve", common_);
+  const CholmodDensePtr X(cholmod_l_solve(CHOLMOD_A, factor_, B.get(), &common_), CholmodDenseDeleter{&common_});
+  if (X == nullptr) return CholmodFailure("solve of the saliency covariance", common_);
   const double* solution = static_cast<const double*>(X->x);
   x->resize(n);
   std::copy(solution, solution + n, x->data());
