@@ -117,7 +117,7 @@ int Run() {
   read_options.information = *policy;
   G2oReadReport report;
   auto g2o = ReadG2oFile(FLAGS_input, read_options, &report);
-  if (!g2o.ok()) return Fail(kExitBadInput, g2o.status().WithContext(FLAGS_input));
+  if (!g2o.ok()) return Fail(kExitBadInput, g2o.status());
   if (report.repaired_information > 0) {
     std::fprintf(stderr, "oasis_optimize: repaired %d information matrices (first at line %d)\n",
                  report.repaired_information, report.repaired_lines.front());

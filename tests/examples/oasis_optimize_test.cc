@@ -88,6 +88,10 @@ TEST(OasisOptimizeTest, CubicleNeedsExplicitRepair) {
   const ProgramRun strict = RunOptimize("--input=" + input + " --output=" + output);
   EXPECT_EQ(strict.exit_code, 1) << strict.output;
   EXPECT_NE(strict.output.find("5021"), std::string::npos) << strict.output;
+  // The message names the file once (not once per layer that passed it on).
+  const size_t first = strict.output.find(input);
+  ASSERT_NE(first, std::string::npos) << strict.output;
+  EXPECT_EQ(strict.output.find(input, first + 1), std::string::npos) << strict.output;
   EXPECT_NE(strict.output.find("line "), std::string::npos) << strict.output;
   EXPECT_FALSE(FileExists(output));
   const ProgramRun repaired =
