@@ -76,8 +76,20 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
                          config.GetDouble("trackline_spacing", settings.gp.trackline_spacing));
   OASIS_ASSIGN_OR_RETURN(settings.gp.survey_heading,
                          config.GetDouble("survey_heading", settings.gp.survey_heading));
+  OASIS_ASSIGN_OR_RETURN(const std::string plane, config.GetString("survey_plane", "horizontal"));
+  if (plane == "horizontal" || plane == "vertical") {
+    settings.gp.survey_plane = plane == "horizontal" ? SurveyPlane::kHorizontal : SurveyPlane::kVertical;
+  } else {
+    return InvalidArgumentError("config key 'survey_plane': expected horizontal or vertical, got '" +
+                                plane + "'");
+  }
   OASIS_RETURN_IF_ERROR(settings.gp.Validate());
   OASIS_ASSIGN_OR_RETURN(settings.fit_gp, config.GetBool("fit_gp", settings.fit_gp));
+  OASIS_ASSIGN_OR_RETURN(settings.fit_gp_every, config.GetInt("fit_gp_every", settings.fit_gp_every));
+  if (settings.fit_gp_every < 1) {
+    return InvalidArgumentError("config key 'fit_gp_every' must be >= 1, got " +
+                                std::to_string(settings.fit_gp_every));
+  }
 
   OASIS_ASSIGN_OR_RETURN(settings.footprint, config.GetDouble("footprint", settings.footprint));
   OASIS_ASSIGN_OR_RETURN(const std::string odometry,
@@ -113,6 +125,8 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   }
   OASIS_ASSIGN_OR_RETURN(settings.region_margin, config.GetDouble("region_margin", settings.region_margin));
   settings_ = std::move(settings);
+  fitted_gp_options_ = settings_.gp;
+  snapshots_seen_ = 0;
   return Status::Ok();
 }
 
@@ -128,12 +142,14 @@ Status ActiveSlamPlugin::OnSnapshot(std::shared_ptr<const InformationSnapshot> s
     positions.push_back(snapshot->position(i));
     saliency.push_back(s);
   }
-  SaliencyGpOptions options = settings_.gp;
-  if (settings_.fit_gp && positions.size() >= 2) {
-    OASIS_ASSIGN_OR_RETURN(options, FitSaliencyGpHyperparameters(settings_.gp, positions, saliency,
-                                                                 SaliencyGpFitOptions{}));
+  // Hyperparameters are refitted on every fit_gp_every-th snapshot (from the configured start)
+  // and kept in between; the GP is retrained on every snapshot.
+  if (settings_.fit_gp && positions.size() >= 2 && snapshots_seen_ % settings_.fit_gp_every == 0) {
+    OASIS_ASSIGN_OR_RETURN(fitted_gp_options_, FitSaliencyGpHyperparameters(settings_.gp, positions, saliency,
+                                                                             SaliencyGpFitOptions{}));
   }
-  OASIS_ASSIGN_OR_RETURN(SaliencyGp gp, SaliencyGp::Create(options));
+  ++snapshots_seen_;
+  OASIS_ASSIGN_OR_RETURN(SaliencyGp gp, SaliencyGp::Create(fitted_gp_options_));
   OASIS_RETURN_IF_ERROR(gp.Train(positions, saliency));
   saliency_ = std::make_shared<SaliencyGp>(std::move(gp));
   snapshot_ = std::move(snapshot);
@@ -146,21 +162,32 @@ Status ActiveSlamPlugin::RecordRegistrationAttempt(double target_saliency,
 }
 
 SurveyRegion ActiveSlamPlugin::RegionFor(const Pose3& current) const {
+  // The region lies in the survey plane through the current pose: its axes are the survey
+  // frame's along-track and cross-track axes (horizontal: x, y at the heading; vertical: the
+  // along-track axis and world z), its offset along the plane's normal the current pose's.
+  const SurveyMetric metric(settings_.gp);
   SurveyRegion region;
+  region.axis_u = metric.rotation_world_survey().col(0);
+  region.axis_v = metric.rotation_world_survey().col(1);
+  const Eigen::Vector3d normal = region.axis_u.cross(region.axis_v);
+  const auto in_plane = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector2d(region.axis_u.dot(p), region.axis_v.dot(p));
+  };
+  Eigen::Vector2d low, high;
   if (settings_.region.size() == 4) {
-    region.origin = Eigen::Vector3d(settings_.region[0], settings_.region[1], current.translation.z());
-    region.length_u = settings_.region[2];
-    region.length_v = settings_.region[3];
-    return region;
+    low = Eigen::Vector2d(settings_.region[0], settings_.region[1]);
+    high = low + Eigen::Vector2d(settings_.region[2], settings_.region[3]);
+  } else {
+    low = high = in_plane(current.translation);
+    for (int i = 0; i < snapshot_->num_nodes(); ++i) {
+      low = low.cwiseMin(in_plane(snapshot_->position(i)));
+      high = high.cwiseMax(in_plane(snapshot_->position(i)));
+    }
+    low.array() -= settings_.region_margin;
+    high.array() += settings_.region_margin;
   }
-  Eigen::Vector2d low = current.translation.head<2>(), high = low;
-  for (int i = 0; i < snapshot_->num_nodes(); ++i) {
-    low = low.cwiseMin(snapshot_->position(i).head<2>());
-    high = high.cwiseMax(snapshot_->position(i).head<2>());
-  }
-  low.array() -= settings_.region_margin;
-  high.array() += settings_.region_margin;
-  region.origin = Eigen::Vector3d(low.x(), low.y(), current.translation.z());
+  region.origin = low.x() * region.axis_u + low.y() * region.axis_v +
+                  normal.dot(current.translation) * normal;
   region.length_u = high.x() - low.x();
   region.length_v = high.y() - low.y();
   return region;

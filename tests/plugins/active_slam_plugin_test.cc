@@ -72,6 +72,15 @@ TEST(ActiveSlamPluginTest, BadConfigNamesTheKey) {
   auto no_budget = PluginConfig::Parse("budget_ms = 0\niterations = 0\n");
   ASSERT_TRUE(no_budget.ok());
   EXPECT_FALSE(plugin.Initialize(*no_budget).ok());
+  auto plane = PluginConfig::Parse("survey_plane = diagonal\n");
+  ASSERT_TRUE(plane.ok());
+  const Status bad_plane = plugin.Initialize(*plane);
+  EXPECT_NE(bad_plane.message().find("survey_plane"), std::string::npos) << bad_plane.message();
+  EXPECT_NE(bad_plane.message().find("diagonal"), std::string::npos) << bad_plane.message();
+  auto refit = PluginConfig::Parse("fit_gp_every = 0\n");
+  ASSERT_TRUE(refit.ok());
+  const Status bad_refit = plugin.Initialize(*refit);
+  EXPECT_NE(bad_refit.message().find("fit_gp_every"), std::string::npos) << bad_refit.message();
 }
 
 TEST(ActiveSlamPluginTest, LoadsAsASharedLibraryModule) {

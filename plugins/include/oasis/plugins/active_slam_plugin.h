@@ -14,13 +14,18 @@
 //            near_radius [3], spacing (Δd) [0.5], links (n_plink) [2], min_link_probability [0.1],
 //            seed [1]
 //   budget:  budget_ms [1000] (0: none), iterations [0] (0: none) — at least one must be set
-//   GP:      trackline_spacing (Δh) [2], survey_heading (rad) [0], fit_gp [true]
+//   GP:      trackline_spacing (Δh) [2], survey_heading (rad) [0],
+//            survey_plane (horizontal: seafloor | vertical: hull) [horizontal], fit_gp [true],
+//            fit_gp_every (refit the hyperparameters on every N-th snapshot, keep them between;
+//            the GP itself is retrained on every snapshot) [1]
 //   models:  footprint [1.5], odometry_sigma (6 numbers per Δd step: x,y,z,roll,pitch,yaw)
 //            [0.05,0.05,0.01,0.002,0.002,0.01], registration_sigma (az,el,rot) [0.02,0.02,0.01],
 //            depth_sigma [0.01] (0: none), attitude_sigma [0.002] (0: none),
 //            camera (down|forward) [down]
-//   region:  region = x0,y0,length_u,length_v (a horizontal rectangle at the current depth)
-//            [the keyframes' bounding box, grown by region_margin [2] m]
+//   region:  region = a0,b0,length_u,length_v: the rectangle a ∈ [a0, a0 + length_u] along-track,
+//            b ∈ [b0, b0 + length_v] cross-track in survey-frame coordinates (horizontal at
+//            heading 0: world x, y; vertical: along-track and world z), in the survey plane
+//            through the current pose [the keyframes' bounding box, grown by region_margin [2] m]
 #pragma once
 
 #include <memory>
@@ -66,6 +71,7 @@ class ActiveSlamPlugin final : public Plugin {
     int iterations = 0;
     SaliencyGpOptions gp;
     bool fit_gp = true;
+    int fit_gp_every = 1;
     double footprint = 1.5;
     Matrix6d odometry_information = Matrix6d::Identity();
     Eigen::Matrix<double, 5, 5> registration_information = Eigen::Matrix<double, 5, 5>::Identity();
@@ -80,6 +86,8 @@ class ActiveSlamPlugin final : public Plugin {
   std::shared_ptr<LinkModel> link_model_ = std::make_shared<LinkModel>();
   std::shared_ptr<const SaliencyGp> saliency_;
   std::shared_ptr<const InformationSnapshot> snapshot_;
+  SaliencyGpOptions fitted_gp_options_;  // the last fitted hyperparameters (settings_.gp before)
+  int snapshots_seen_ = 0;
 };
 
 }  // namespace oasis

@@ -1,0 +1,103 @@
+// Scenario: everything that defines a simulated inspection survey (METHOD §1, §8) — the area and
+// its tracklines, the true saliency of the imagery, the true registration-success model, the
+// sensor noise, the uncertainty threshold and the planner's parameters.
+//
+// The survey is laid out on a 2-D chart: u ∈ [0, length_u] along the tracklines, v ∈ [0,
+// length_v] across them (tracklines at v = 0, Δh, 2Δh, … ≤ length_v).
+//   seafloor: chart (u, v) is world (x, y); the vehicle holds depth `depth` (world z = −depth),
+//             heading 0, camera looking down.
+//   hull:     the hull is the vertical plane world y = 0; chart u is world x, chart v the depth
+//             below the top trackline (world z = −(depth + v)); the vehicle holds a standoff
+//             of `standoff` metres (world y = −standoff), faces the hull (heading +90°) and its
+//             camera looks forward at it.
+// Built-in scenarios: BuiltinScenario(name). Users write their own in a scenario file
+// (scenario_file.h, docs/scenario_file.md).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "oasis/core/status.h"
+
+namespace oasis::survey {
+
+enum class SurveyKind { kSeafloor, kHull };
+const char* ToString(SurveyKind kind);
+// "seafloor" | "hull"; InvalidArgument naming the text otherwise.
+StatusOr<SurveyKind> ParseSurveyKind(const std::string& text);
+
+// A rectangle of the chart with its true image saliency S_L ∈ [0, 1].
+struct SaliencyPatch {
+  double u_min = 0.0, v_min = 0.0, u_max = 0.0, v_max = 0.0;  // metres, min < max
+  double saliency = 0.0;
+};
+
+struct Scenario {
+  std::string name = "custom";
+  SurveyKind kind = SurveyKind::kSeafloor;
+
+  // --- Area and nominal policy (boustrophedon tracklines) ---
+  double length_u = 10.0;           // trackline length, metres, > 0
+  double length_v = 4.0;            // extent across tracklines, metres, ≥ 0
+  double trackline_spacing = 0.6;   // Δh, metres, > 0
+  double keyframe_spacing = 0.5;    // Δd, metres between keyframes, > 0
+  double depth = 5.0;               // seafloor: survey depth; hull: top trackline's depth; ≥ 0
+  double standoff = 1.5;            // hull only: distance from the hull, metres, > 0
+  double speed = 0.25;              // metres per second (keyframe time stamps only), > 0
+
+  // --- Imagery: the true local saliency (later patches override earlier ones) ---
+  double background_saliency = 0.15;   // [0, 1]
+  std::vector<SaliencyPatch> patches;
+  double saliency_noise = 0.03;        // σ of a keyframe's measured S_L around the truth, ≥ 0
+
+  // --- The true registration model (the planner never reads it: it learns its own) ---
+  // Two keyframes whose true camera positions are closer than `footprint` (in the chart) register
+  // with probability  registration_max / (1 + exp(−registration_steepness ·
+  // (min(S_a, S_b) − registration_midpoint))), S the true saliencies.
+  double footprint = 1.5;              // metres, > 0; also the planner's footprint radius
+  double registration_max = 0.9;       // (0, 1]
+  double registration_midpoint = 0.5;  // [0, 1]
+  double registration_steepness = 12.0;  // > 0
+  // Registrations SLAM attempts per new keyframe (the nearest overlapping past keyframes, by the
+  // SLAM estimate, at least 2·footprint of path back); also the planner's n_plink. ≥ 0.
+  int links_per_keyframe = 2;
+
+  // --- Sensor noise (1σ) ---
+  // Odometry per Δd of travel: x, y, z (m), roll, pitch, yaw (rad), in the vehicle frame; a step
+  // of s metres gets s/Δd times the variance.
+  std::array<double, 6> odometry_sigma = {0.005, 0.005, 0.005, 0.001, 0.001, 0.002};
+  double depth_sigma = 0.01;      // metres, > 0
+  double attitude_sigma = 0.002;  // roll and pitch, radians, > 0
+  std::array<double, 3> registration_sigma = {0.01, 0.01, 0.005};  // azimuth, elevation, rotation (rad), > 0
+
+  // --- Mission ---
+  double threshold = 1e-2;      // U_upper, m-rad (D-optimality), > 0
+  double plan_every = 5.0;      // metres of exploration between planning events (also at every trackline end), > 0
+  double lookahead = 4.0;       // metres of the nominal policy given to the planner, > 0
+  int det_every = 2;            // DET: retrace every det_every-th trackline, ≥ 1
+
+  // --- Planner (METHOD §5–6) ---
+  double alpha = 0.9;              // [0, 1]
+  double d_upper = 40.0;           // metres, > 0
+  int beta = 20;                   // ≥ 1
+  double max_edge = 2.0;           // metres, > 0
+  double near_radius = 3.0;        // metres, ≥ max_edge
+  double min_link_probability = 0.1;  // [0, 1]
+  int iterations = 200;            // RRG iterations per event, ≥ 1 (the deterministic budget)
+  double budget_ms = 1000.0;       // time cap per event, ms, ≥ 0 (0: none)
+  int gp_refit_every = 5;          // refit the GP's hyperparameters every N snapshots, ≥ 1
+
+  // The chart's tracklines: their v coordinates (0, Δh, … ≤ length_v + 1e-9).
+  std::vector<double> TracklineOffsets() const;
+  // InvalidArgument naming the first invalid field and its value ("scenario 'x': field
+  // 'trackline_spacing' must be > 0, got -1").
+  Status Validate() const;
+};
+
+// The built-in scenarios (METHOD §8): "basin-alternating", "basin-band", "hull-patches",
+// "hull-large". NotFound listing the names otherwise.
+StatusOr<Scenario> BuiltinScenario(const std::string& name);
+std::vector<std::string> BuiltinScenarioNames();
+
+}  // namespace oasis::survey

@@ -1,0 +1,64 @@
+// SlamSession: the vehicle's SLAM backend during a simulated survey — a PoseGraph fed keyframe
+// by keyframe with what the sensors measured (odometry, depth, roll and pitch, local saliency)
+// and with the camera registrations that succeeded, optimized incrementally, and asked for the
+// current uncertainty U and for link proposals. It sees only measurements, never the truth.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "oasis/core/information_snapshot.h"
+#include "oasis/core/pose_graph.h"
+#include "oasis/factors/camera_registration_factor.h"
+#include "oasis/survey/scenario.h"
+
+namespace oasis::survey {
+
+struct KeyframeMeasurement {
+  Pose3 odometry;             // T_previous_new as dead reckoning measured it (ignored for the first)
+  double step_length = 0.0;   // metres travelled since the previous keyframe
+  double depth = 0.0;         // measured world z, metres
+  double roll = 0.0, pitch = 0.0;  // measured, radians
+  double saliency = 0.0;      // measured S_L of the keyframe image
+  double time = 0.0;          // seconds
+};
+
+class SlamSession {
+ public:
+  // The first keyframe is anchored by a prior at `start` (the vehicle knows where it starts).
+  SlamSession(const Scenario& scenario, const Pose3& T_v_c, const Pose3& start);
+
+  // Adds keyframe `id` (ids increase by one from 0) with an initial estimate from dead reckoning.
+  Status AddKeyframe(NodeId id, const KeyframeMeasurement& measurement);
+  // The past keyframes SLAM proposes to register the newest one with: the nearest ones whose
+  // estimated camera footprint overlaps (in the survey plane), at least 2·footprint of path
+  // back, at most links_per_keyframe of them.
+  std::vector<NodeId> ProposeLinks(NodeId current, const std::vector<double>& path_lengths) const;
+  Status AddRegistration(NodeId target, NodeId current,
+                         const CameraRegistrationMeasurement& measurement);
+  // Re-optimizes the graph from the current estimate.
+  Status Optimize();
+
+  // The snapshot at the current estimate (cached until the graph changes).
+  StatusOr<std::shared_ptr<const InformationSnapshot>> Snapshot();
+  // U = det(Σ)^(1/6) of keyframe `id` (m-rad), from the current snapshot.
+  StatusOr<double> Uncertainty(NodeId id);
+
+  Pose3 Estimate(NodeId id) const;
+  const PoseGraph& graph() const { return graph_; }
+  const Eigen::Matrix<double, 5, 5>& registration_information() const { return registration_information_; }
+  const Matrix6d& odometry_information() const { return odometry_information_; }
+
+ private:
+  const Scenario& scenario_;
+  Pose3 T_v_c_;
+  Pose3 start_;
+  PoseGraph graph_;
+  Matrix6d odometry_information_;  // per Δd step
+  Eigen::Matrix<double, 5, 5> registration_information_;
+  std::shared_ptr<const InformationSnapshot> snapshot_;
+  std::uint64_t snapshot_revision_ = ~std::uint64_t{0};
+  NodeId latest_ = -1;
+};
+
+}  // namespace oasis::survey

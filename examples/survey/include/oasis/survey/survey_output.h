@@ -1,0 +1,37 @@
+// The files a simulated survey writes (oasis_survey --out=DIR): summary.json, trajectory.csv,
+// uncertainty.csv. Pictures: survey_pictures.h.
+#pragma once
+
+#include <string>
+
+#include "oasis/examples/json_writer.h"
+#include "oasis/survey/survey_result.h"
+
+namespace oasis::survey {
+
+// The summary keys (path_length_m, exploration_mean_uncertainty_fraction, …) into an open object.
+void WriteSummaryFields(const SurveySummary& summary, JsonWriter* json);
+// The median over runs of every summary key (oasis_compare).
+SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries);
+// Median |predicted − actual| / actual of U and of length over the resolved planning events
+// (NaN when none): the paper's Fig. 17 as two numbers.
+struct PredictionErrors {
+  double median_uncertainty_relative_error = 0.0;
+  double median_length_relative_error = 0.0;
+  int events = 0;
+};
+PredictionErrors ComputePredictionErrors(const SurveyResult& result);
+
+// summary.json: the summary keys, then scenario, strategy, seed, threshold_m_rad, prediction
+// errors and planning_events (each with its Table 3 statistics, predicted and actual values).
+std::string SummaryJson(const SurveyResult& result);
+// trajectory.csv: one row per keyframe — id, time, path length, mode, true, online and final
+// estimated positions, saliency (measured and true), U and U/U_upper.
+std::string TrajectoryCsv(const SurveyResult& result);
+// uncertainty.csv: path_length_m, uncertainty, fraction, mode — one row per keyframe.
+std::string UncertaintyCsv(const SurveyResult& result);
+
+// Writes the three files into `directory` (created if missing); errors name the file.
+Status WriteSurveyFiles(const SurveyResult& result, const std::string& directory);
+
+}  // namespace oasis::survey

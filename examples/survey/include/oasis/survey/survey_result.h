@@ -1,0 +1,86 @@
+// SurveyResult: what one simulated survey produced — per keyframe, per registration, per
+// planning event — and the summary metrics of METHOD §7 computed from them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "oasis/core/node_id.h"
+#include "oasis/survey/strategy.h"
+
+namespace oasis::survey {
+
+enum class Mode { kExplore, kRevisit };
+const char* ToString(Mode mode);
+
+struct KeyframeRecord {
+  NodeId id = 0;
+  double time = 0.0;           // seconds
+  double path_length = 0.0;    // metres travelled when it was taken
+  Mode mode = Mode::kExplore;
+  Eigen::Vector3d true_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d online_estimate = Eigen::Vector3d::Zero();  // the SLAM estimate right after it
+  Eigen::Vector3d final_estimate = Eigen::Vector3d::Zero();   // after the survey's last update
+  double measured_saliency = 0.0;
+  double true_saliency = 0.0;
+  double uncertainty = 0.0;    // U = det(Σ)^(1/6) of this keyframe's pose right after it, m-rad
+};
+
+struct RegistrationRecord {
+  NodeId target = 0, current = 0;
+  bool success = false;
+};
+
+// One revisit the strategy decided on.
+struct RevisitRecord {
+  NodeId start_keyframe = 0;
+  double uncertainty_at_start = 0.0;
+  double planned_length = 0.0;  // metres of the detour
+};
+
+// One planning event of the proposed strategy (METHOD §6, the paper's Table 3 and Fig. 17).
+struct PlanningEventRecord {
+  NodeId keyframe = 0;
+  double path_length = 0.0;          // metres travelled at the event
+  long candidates_propagated = 0;
+  long candidates_processed = 0;
+  int iterations = 0;                // RRG sampling iterations
+  double total_seconds = 0.0;
+  double seconds_to_best = 0.0;
+  std::string action;                // "explore" | "revisit"
+  double predicted_uncertainty = 0.0;
+  double predicted_length = 0.0;     // metres to the end of the look-ahead
+  // Measured when the vehicle reaches the end of the look-ahead (NaN if the survey ended first).
+  double actual_uncertainty = 0.0;
+  double actual_length = 0.0;
+};
+
+struct SurveySummary {
+  double path_length_m = 0.0;
+  double exploration_mean_uncertainty_fraction = 0.0;  // mean U/U_upper over exploring keyframes
+  double exploration_max_uncertainty_fraction = 0.0;
+  double final_uncertainty_fraction = 0.0;             // the last keyframe's U/U_upper
+  int loop_closures = 0;                               // successful registrations
+  int revisits = 0;
+  int keyframes = 0;
+  double threshold = 0.0;                              // U_upper, m-rad
+  double final_rmse_m = 0.0;  // RMS position error of the final estimate against the truth
+};
+
+struct SurveyResult {
+  std::string scenario;
+  Strategy strategy = Strategy::kOpenLoop;
+  unsigned seed = 0;
+  double threshold = 0.0;
+  std::vector<KeyframeRecord> keyframes;
+  std::vector<RegistrationRecord> registrations;
+  std::vector<RevisitRecord> revisits;
+  std::vector<PlanningEventRecord> planning_events;
+  double wall_seconds = 0.0;
+
+  SurveySummary Summarize() const;
+};
+
+}  // namespace oasis::survey

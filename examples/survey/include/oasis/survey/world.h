@@ -1,0 +1,45 @@
+// World: the simulated truth of a scenario — where the vehicle is for a chart position, what its
+// camera sees (the true saliency map) and whether two images really register (the true
+// registration model). The SLAM side and the planner never read it; they see only the sensors.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "oasis/core/pose3.h"
+#include "oasis/planning/planning_problem.h"
+#include "oasis/survey/scenario.h"
+
+namespace oasis::survey {
+
+class World {
+ public:
+  // `scenario` must be valid (Scenario::Validate).
+  explicit World(Scenario scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+
+  // The vehicle's position when its camera looks at chart point (u, v) (scenario.h's layout).
+  Eigen::Vector3d PositionAt(double u, double v) const;
+  // The chart point a vehicle at `position` looks at (the inverse of PositionAt, projecting).
+  Eigen::Vector2d ChartOf(const Eigen::Vector3d& position) const;
+  // The attitude the vehicle holds: level, heading 0 (seafloor) or facing the hull (+90°).
+  Eigen::Quaterniond NominalRotation() const;
+  // T_v_c: the camera looks down (seafloor) or forward at the hull.
+  Pose3 CameraExtrinsic() const;
+  // The area the planner may sample: the chart box grown by `margin`, in the vehicle's plane.
+  SurveyRegion Region(double margin) const;
+
+  // The true local saliency at chart point (u, v): the last patch containing it, else the
+  // background.
+  double TrueSaliency(double u, double v) const;
+  // The true probability that images of true saliencies s_a and s_b register (when they overlap).
+  double RegistrationProbability(double saliency_a, double saliency_b) const;
+  // Whether images taken at true vehicle positions a and b overlap (chart distance < footprint).
+  bool Overlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+
+ private:
+  Scenario scenario_;
+};
+
+}  // namespace oasis::survey

@@ -1,0 +1,200 @@
+// oasis_compare: every strategy (or --strategies) over several seeds on one scenario (METHOD §7–8).
+//
+//   oasis_compare [--scenario=NAME | --scenario_file=F] [--seeds=1,2,3] [--out=DIR] [--jobs=N]
+//
+// Prints a table of medians (path length, mean and max U/U_upper while exploring, final U/U_upper,
+// loop closures, revisits) and writes DIR/compare.json ({"strategies": {NAME: {"median": {…},
+// "runs": […]}}}), DIR/uncertainty_comparison.png (seed 1's run of each strategy, or the first
+// seed's) and each run's own files in DIR/<strategy>-seed<K>/ (as oasis_survey --out). Runs go on
+// --jobs threads. Exit codes: 0 ok, 1 bad input, 2 simulation failure.
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "oasis/core/atomic_file.h"
+#include "oasis/examples/json_writer.h"
+#include "oasis/survey/scenario_choice.h"
+#include "oasis/survey/survey_output.h"
+#include "oasis/survey/survey_pictures.h"
+#include "oasis/survey/survey_simulator.h"
+
+DEFINE_string(scenario, "", "built-in scenario: basin-alternating, basin-band (default), hull-patches, hull-large");
+DEFINE_string(scenario_file, "", "a scenario file (docs/scenario_file.md) instead of --scenario");
+DEFINE_string(seeds, "1,2,3", "comma-separated seeds");
+DEFINE_string(strategies, "open-loop,det,pdn,proposed", "comma-separated strategies to run");
+DEFINE_string(out, "", "write compare.json, the comparison picture and every run's files here");
+DEFINE_int32(jobs, 0, "runs in parallel (0: one per core)");
+
+namespace {
+
+using namespace oasis::survey;
+
+int Fail(int code, const oasis::Status& status) {
+  std::fprintf(stderr, "oasis_compare: %s\n", status.ToString().c_str());
+  return code;
+}
+
+std::vector<std::string> Split(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) {
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
+struct Run {
+  Strategy strategy;
+  unsigned seed;
+  oasis::StatusOr<SurveyResult> result = oasis::InternalError("not run");
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gflags::SetUsageMessage("all strategies over seeds: oasis_compare --scenario=basin-band --seeds=1,2,3 --out=DIR");
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  google::InitGoogleLogging(argv[0]);
+
+  const auto scenario = ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
+  if (!scenario.ok()) return Fail(1, scenario.status());
+  if (auto valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
+  std::vector<Strategy> strategies;
+  for (const std::string& name : Split(FLAGS_strategies)) {
+    const auto strategy = ParseStrategy(name);
+    if (!strategy.ok()) return Fail(1, strategy.status().WithContext("--strategies"));
+    strategies.push_back(*strategy);
+  }
+  std::vector<unsigned> seeds;
+  for (const std::string& text : Split(FLAGS_seeds)) {
+    char* end = nullptr;
+    const unsigned long seed = std::strtoul(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end != '\0' || text[0] == '-') {
+      return Fail(1, oasis::InvalidArgumentError("--seeds: '" + text + "' is not a non-negative integer"));
+    }
+    seeds.push_back(static_cast<unsigned>(seed));
+  }
+  if (strategies.empty() || seeds.empty()) {
+    return Fail(1, oasis::InvalidArgumentError("--strategies and --seeds must name at least one each"));
+  }
+
+  // Proposed runs first: they take longest, so the threads finish together.
+  std::vector<Run> runs;
+  for (auto it = strategies.rbegin(); it != strategies.rend(); ++it) {
+    for (unsigned seed : seeds) runs.push_back({*it, seed});
+  }
+  const int jobs = FLAGS_jobs > 0 ? FLAGS_jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex print;
+  std::vector<std::unique_ptr<SurveySimulator>> simulators(runs.size());
+  const auto worker = [&] {
+    for (size_t i = next++; i < runs.size(); i = next++) {
+      auto simulator = SurveySimulator::Create(*scenario, runs[i].strategy, runs[i].seed);
+      if (!simulator.ok()) {
+        runs[i].result = simulator.status();
+        continue;
+      }
+      runs[i].result = (*simulator)->Run();
+      simulators[i] = std::move(*simulator);
+      std::lock_guard<std::mutex> lock(print);
+      const int finished = ++done;
+      if (runs[i].result.ok()) {
+        const SurveySummary s = runs[i].result->Summarize();
+        std::fprintf(stderr, "  [%d/%zu] %s seed %u: path %.1f m, mean U/U_upper %.2f, %.1f s\n", finished,
+                     runs.size(), ToString(runs[i].strategy), runs[i].seed, s.path_length_m,
+                     s.exploration_mean_uncertainty_fraction, runs[i].result->wall_seconds);
+      } else {
+        std::fprintf(stderr, "  [%d/%zu] %s seed %u: failed\n", finished, runs.size(),
+                     ToString(runs[i].strategy), runs[i].seed);
+      }
+    }
+  };
+  std::fprintf(stderr, "oasis_compare: %s, %zu runs on %d threads\n", scenario->name.c_str(), runs.size(), jobs);
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (std::thread& thread : threads) thread.join();
+  for (const Run& run : runs) {
+    if (!run.result.ok()) {
+      return Fail(2, run.result.status().WithContext(std::string(ToString(run.strategy)) + " seed " +
+                                                     std::to_string(run.seed)));
+    }
+  }
+
+  oasis::JsonWriter json;
+  json.BeginObject().Key("scenario").String(scenario->name).Key("threshold_m_rad").Double(scenario->threshold);
+  json.Key("seeds").BeginArray();
+  for (unsigned seed : seeds) json.Int(seed);
+  json.EndArray().Key("strategies").BeginObject();
+  std::printf("\n%s (U_upper = %.3g m-rad), medians over seeds %s\n", scenario->name.c_str(), scenario->threshold,
+              FLAGS_seeds.c_str());
+  std::printf("%-10s %10s %10s %10s %10s %8s %8s %12s\n", "strategy", "path (m)", "mean U/Uu", "max U/Uu",
+              "final U/Uu", "loops", "revisits", "pred. U err");
+  std::vector<const SurveyResult*> first_runs;
+  for (Strategy strategy : strategies) {
+    std::vector<SurveySummary> summaries;
+    std::vector<double> prediction_errors;
+    const SurveyResult* first = nullptr;
+    for (const Run& run : runs) {
+      if (run.strategy != strategy) continue;
+      summaries.push_back(run.result->Summarize());
+      prediction_errors.push_back(ComputePredictionErrors(*run.result).median_uncertainty_relative_error);
+      if (first == nullptr || run.seed == seeds.front()) first = &*run.result;
+    }
+    first_runs.push_back(first);
+    const SurveySummary median = MedianSummary(summaries);
+    std::sort(prediction_errors.begin(), prediction_errors.end());
+    const double prediction = prediction_errors[prediction_errors.size() / 2];
+    std::printf("%-10s %10.1f %10.2f %10.2f %10.2f %8d %8d %12s\n", ToString(strategy), median.path_length_m,
+                median.exploration_mean_uncertainty_fraction, median.exploration_max_uncertainty_fraction,
+                median.final_uncertainty_fraction, median.loop_closures, median.revisits,
+                strategy == Strategy::kProposed ? std::to_string(prediction).substr(0, 5).c_str() : "-");
+    json.Key(ToString(strategy)).BeginObject().Key("median").BeginObject();
+    WriteSummaryFields(median, &json);
+    json.EndObject().Key("runs").BeginArray();
+    for (const Run& run : runs) {
+      if (run.strategy != strategy) continue;
+      const PredictionErrors errors = ComputePredictionErrors(*run.result);
+      json.BeginObject().Key("seed").Int(run.seed);
+      WriteSummaryFields(run.result->Summarize(), &json);
+      json.Key("planning_events").Int(static_cast<long>(run.result->planning_events.size()));
+      json.Key("median_uncertainty_relative_error").Double(errors.median_uncertainty_relative_error);
+      json.Key("median_length_relative_error").Double(errors.median_length_relative_error);
+      json.Key("wall_seconds").Double(run.result->wall_seconds);
+      json.EndObject();
+    }
+    json.EndArray().EndObject();
+  }
+  json.EndObject().EndObject();
+
+  if (!FLAGS_out.empty()) {
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const std::string dir = (std::filesystem::path(FLAGS_out) /
+                               (std::string(ToString(runs[i].strategy)) + "-seed" + std::to_string(runs[i].seed)))
+                                  .string();
+      oasis::Status written = WriteSurveyFiles(*runs[i].result, dir);
+      if (written.ok()) {
+        written = WriteSurveyPictures(*runs[i].result, simulators[i]->world(), *simulators[i]->final_saliency(), dir);
+      }
+      if (!written.ok()) return Fail(2, written);
+    }
+    const std::string json_path = (std::filesystem::path(FLAGS_out) / "compare.json").string();
+    const std::string picture = (std::filesystem::path(FLAGS_out) / "uncertainty_comparison.png").string();
+    oasis::Status written = oasis::WriteFileAtomically(json_path, json.str() + "\n");
+    if (written.ok()) {
+      written = WriteUncertaintyComparison(first_runs, scenario->name + ": uncertainty, seed " +
+                                                           std::to_string(seeds.front()), picture);
+    }
+    if (!written.ok()) return Fail(2, written);
+    std::printf("\nwrote %s, %s and each run's files in %s/<strategy>-seed<K>/\n", json_path.c_str(),
+                picture.c_str(), FLAGS_out.c_str());
+  }
+  return 0;
+}

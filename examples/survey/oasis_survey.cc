@@ -1,0 +1,79 @@
+// oasis_survey: one simulated inspection survey with one strategy (METHOD §7–8).
+//
+//   oasis_survey [--scenario=NAME | --scenario_file=F] [--strategy=proposed] [--seed=1] [--out=DIR]
+//
+// Prints the summary; --out writes DIR/summary.json, trajectory.csv, uncertainty.csv and the
+// pictures (trajectory_top.png, trajectory_time.png, uncertainty.png, saliency.png). Exit codes:
+// 0 ok, 1 bad input, 2 simulation failure. README.md in this folder describes the scenarios.
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "oasis/survey/scenario_choice.h"
+#include "oasis/survey/survey_output.h"
+#include "oasis/survey/survey_pictures.h"
+#include "oasis/survey/survey_simulator.h"
+
+DEFINE_string(scenario, "", "built-in scenario: basin-alternating, basin-band (default), hull-patches, hull-large");
+DEFINE_string(scenario_file, "", "a scenario file (docs/scenario_file.md) instead of --scenario");
+DEFINE_string(strategy, "proposed", "open-loop, det, pdn or proposed");
+DEFINE_uint32(seed, 1, "seed of the simulated noise and of the planner");
+DEFINE_string(out, "", "write summary.json, trajectory.csv, uncertainty.csv and pictures here");
+DEFINE_bool(progress, true, "print progress to stderr");
+
+namespace {
+
+int Fail(int code, const oasis::Status& status) {
+  std::fprintf(stderr, "oasis_survey: %s\n", status.ToString().c_str());
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gflags::SetUsageMessage("one simulated survey: oasis_survey --scenario=basin-band --strategy=proposed --out=DIR");
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  google::InitGoogleLogging(argv[0]);
+  using namespace oasis::survey;
+
+  const auto scenario = ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
+  if (!scenario.ok()) return Fail(1, scenario.status());
+  const auto strategy = ParseStrategy(FLAGS_strategy);
+  if (!strategy.ok()) return Fail(1, strategy.status().WithContext("--strategy"));
+  auto simulator = SurveySimulator::Create(*scenario, *strategy, FLAGS_seed);
+  if (!simulator.ok()) return Fail(1, simulator.status());
+
+  int last_percent = -1;
+  const auto progress = [&](double fraction, int keyframes) {
+    const int percent = static_cast<int>(fraction * 100.0);
+    if (!FLAGS_progress || percent / 10 == last_percent / 10) return;
+    last_percent = percent;
+    std::fprintf(stderr, "  %s %s: %3d%% of the tracklines, %d keyframes\n", scenario->name.c_str(),
+                 ToString(*strategy), percent, keyframes);
+  };
+  const auto result = (*simulator)->Run(progress);
+  if (!result.ok()) return Fail(2, result.status());
+
+  const SurveySummary summary = result->Summarize();
+  const PredictionErrors errors = ComputePredictionErrors(*result);
+  std::printf("%s, %s, seed %u: path %.1f m, U/U_upper mean %.2f max %.2f final %.2f, %d loop closures, "
+              "%d revisits, %zu planning events, %.1f s\n",
+              scenario->name.c_str(), ToString(*strategy), FLAGS_seed, summary.path_length_m,
+              summary.exploration_mean_uncertainty_fraction, summary.exploration_max_uncertainty_fraction,
+              summary.final_uncertainty_fraction, summary.loop_closures, summary.revisits,
+              result->planning_events.size(), result->wall_seconds);
+  if (errors.events > 0) {
+    std::printf("prediction vs outcome over %d events: median relative error U %.3f, length %.3f\n",
+                errors.events, errors.median_uncertainty_relative_error, errors.median_length_relative_error);
+  }
+  if (!FLAGS_out.empty()) {
+    oasis::Status written = WriteSurveyFiles(*result, FLAGS_out);
+    if (written.ok()) written = WriteSurveyPictures(*result, (*simulator)->world(), *(*simulator)->final_saliency(), FLAGS_out);
+    if (!written.ok()) return Fail(2, written);
+    std::printf("wrote %s/{summary.json,trajectory.csv,uncertainty.csv,trajectory_top.png,trajectory_time.png,"
+                "uncertainty.png,saliency.png}\n", FLAGS_out.c_str());
+  }
+  return 0;
+}

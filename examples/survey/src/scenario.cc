@@ -1,0 +1,178 @@
+#include "oasis/survey/scenario.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace oasis::survey {
+namespace {
+
+std::string Number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// Checks one field; `ok` says whether its value is valid, `rule` how it must be.
+class FieldChecker {
+ public:
+  explicit FieldChecker(const std::string& scenario) : scenario_(scenario) {}
+  FieldChecker& Check(const char* field, double value, bool ok, const char* rule) {
+    if (status_.ok() && !(ok && std::isfinite(value))) {
+      status_ = InvalidArgumentError("scenario '" + scenario_ + "': field '" + field + "' must be " +
+                                     rule + ", got " + Number(value));
+    }
+    return *this;
+  }
+  const Status& status() const { return status_; }
+
+ private:
+  std::string scenario_;
+  Status status_ = Status::Ok();
+};
+
+}  // namespace
+
+const char* ToString(SurveyKind kind) {
+  return kind == SurveyKind::kSeafloor ? "seafloor" : "hull";
+}
+
+StatusOr<SurveyKind> ParseSurveyKind(const std::string& text) {
+  if (text == "seafloor") return SurveyKind::kSeafloor;
+  if (text == "hull") return SurveyKind::kHull;
+  return InvalidArgumentError("survey kind must be 'seafloor' or 'hull', got '" + text + "'");
+}
+
+std::vector<double> Scenario::TracklineOffsets() const {
+  std::vector<double> offsets;
+  if (!(trackline_spacing > 0.0)) return offsets;
+  for (int i = 0; i * trackline_spacing <= length_v + 1e-9; ++i) offsets.push_back(i * trackline_spacing);
+  return offsets;
+}
+
+Status Scenario::Validate() const {
+  FieldChecker c(name);
+  c.Check("length_u", length_u, length_u > 0.0, "> 0")
+      .Check("length_v", length_v, length_v >= 0.0, ">= 0")
+      .Check("trackline_spacing", trackline_spacing, trackline_spacing > 0.0, "> 0")
+      .Check("keyframe_spacing", keyframe_spacing, keyframe_spacing > 0.0, "> 0")
+      .Check("depth", depth, depth >= 0.0, ">= 0")
+      .Check("standoff", standoff, standoff > 0.0, "> 0")
+      .Check("speed", speed, speed > 0.0, "> 0")
+      .Check("background_saliency", background_saliency,
+             background_saliency >= 0.0 && background_saliency <= 1.0, "in [0, 1]")
+      .Check("saliency_noise", saliency_noise, saliency_noise >= 0.0, ">= 0")
+      .Check("footprint", footprint, footprint > 0.0, "> 0")
+      .Check("registration_max", registration_max, registration_max > 0.0 && registration_max <= 1.0,
+             "in (0, 1]")
+      .Check("registration_midpoint", registration_midpoint,
+             registration_midpoint >= 0.0 && registration_midpoint <= 1.0, "in [0, 1]")
+      .Check("registration_steepness", registration_steepness, registration_steepness > 0.0, "> 0")
+      .Check("links_per_keyframe", links_per_keyframe, links_per_keyframe >= 0, ">= 0")
+      .Check("depth_sigma", depth_sigma, depth_sigma > 0.0, "> 0")
+      .Check("attitude_sigma", attitude_sigma, attitude_sigma > 0.0, "> 0")
+      .Check("threshold", threshold, threshold > 0.0, "> 0")
+      .Check("plan_every", plan_every, plan_every > 0.0, "> 0")
+      .Check("lookahead", lookahead, lookahead > 0.0, "> 0")
+      .Check("det_every", det_every, det_every >= 1, ">= 1")
+      .Check("alpha", alpha, alpha >= 0.0 && alpha <= 1.0, "in [0, 1]")
+      .Check("d_upper", d_upper, d_upper > 0.0, "> 0")
+      .Check("beta", beta, beta >= 1, ">= 1")
+      .Check("max_edge", max_edge, max_edge > 0.0, "> 0")
+      .Check("near_radius", near_radius, near_radius >= max_edge, ">= max_edge")
+      .Check("min_link_probability", min_link_probability,
+             min_link_probability >= 0.0 && min_link_probability <= 1.0, "in [0, 1]")
+      .Check("iterations", iterations, iterations >= 1, ">= 1")
+      .Check("budget_ms", budget_ms, budget_ms >= 0.0, ">= 0")
+      .Check("gp_refit_every", gp_refit_every, gp_refit_every >= 1, ">= 1");
+  for (int i = 0; i < 6; ++i) {
+    c.Check("odometry_sigma", odometry_sigma[i], odometry_sigma[i] > 0.0, "> 0 (all six)");
+  }
+  for (int i = 0; i < 3; ++i) {
+    c.Check("registration_sigma", registration_sigma[i], registration_sigma[i] > 0.0,
+            "> 0 (all three)");
+  }
+  OASIS_RETURN_IF_ERROR(c.status());
+  for (size_t i = 0; i < patches.size(); ++i) {
+    const SaliencyPatch& p = patches[i];
+    const std::string which = "scenario '" + name + "': patch " + std::to_string(i + 1) + " ";
+    const bool finite = std::isfinite(p.u_min) && std::isfinite(p.u_max) && std::isfinite(p.v_min) &&
+                        std::isfinite(p.v_max);
+    if (!finite || !(p.u_min < p.u_max) || !(p.v_min < p.v_max)) {
+      return InvalidArgumentError(which + "must have u_min < u_max and v_min < v_max, got u [" +
+                                  Number(p.u_min) + ", " + Number(p.u_max) + "], v [" +
+                                  Number(p.v_min) + ", " + Number(p.v_max) + "]");
+    }
+    if (!(p.saliency >= 0.0 && p.saliency <= 1.0)) {
+      return InvalidArgumentError(which + "saliency must be in [0, 1], got " + Number(p.saliency));
+    }
+  }
+  return Status::Ok();
+}
+
+std::vector<std::string> BuiltinScenarioNames() {
+  return {"basin-alternating", "basin-band", "hull-patches", "hull-large"};
+}
+
+StatusOr<Scenario> BuiltinScenario(const std::string& name) {
+  Scenario s;
+  s.name = name;
+  if (name == "basin-band") {
+    // METHOD §8: ~10 m × 4 m, one salient band along one edge (the first two tracklines).
+    s.length_u = 10.0;
+    s.length_v = 3.6;
+    s.trackline_spacing = 0.6;
+    s.patches = {{-1.0, -1.0, 11.0, 0.9, 0.85}};
+    s.d_upper = 10.0;  // our calibration: the basin is 10 m long (the paper: 40; see the note)
+    s.threshold = 4.2e-5;  // open-loop ends at ~1.6-1.7x (median of seeds 1-3)
+  } else if (name == "basin-alternating") {
+    // METHOD §8: ~15 m × 6 m, ~8 tracklines, offset salient and non-salient rectangles: a
+    // checkerboard of 3.75 m × Δh cells centred on the tracklines, so that neighbouring
+    // tracklines are never salient side by side and the nominal policy alone closes no loops.
+    s.length_u = 15.0;
+    s.length_v = 5.95;
+    s.trackline_spacing = 0.85;
+    for (int row = 0; row < 8; ++row) {
+      const double v0 = (row - 0.5) * s.trackline_spacing;
+      for (int column = row % 2; column < 4; column += 2) {
+        const double u0 = column * 3.75;
+        s.patches.push_back({u0 - (column == 0 ? 1.0 : 0.0), v0, u0 + 3.75 + (column == 3 ? 1.0 : 0.0),
+                             v0 + s.trackline_spacing, 0.85});
+      }
+    }
+    s.threshold = 3.2e-5;  // open-loop ends at ~1.6-1.7x (median of seeds 1-3)
+  } else if (name == "hull-patches") {
+    // METHOD §8: a hull section ~20 m × 6 m deep, salient patches, one at ~4 m depth.
+    s.kind = SurveyKind::kHull;
+    s.length_u = 20.0;
+    s.length_v = 6.0;
+    s.trackline_spacing = 1.5;
+    s.depth = 0.5;
+    s.footprint = 2.0;
+    s.patches = {{1.0, -0.5, 4.0, 2.0, 0.85}, {9.0, 3.0, 12.0, 4.5, 0.85}, {16.0, 0.5, 19.0, 2.5, 0.8}};
+    s.threshold = 4.4e-5;  // open-loop ends at ~1.6-1.7x (median of seeds 1-3)
+    s.d_upper = 100.0;
+  } else if (name == "hull-large") {
+    // METHOD §8: a hull ~50 m × 8 m deep, mixed saliency.
+    s.kind = SurveyKind::kHull;
+    s.length_u = 50.0;
+    s.length_v = 8.0;
+    s.trackline_spacing = 2.0;
+    s.depth = 0.5;
+    s.footprint = 2.5;
+    s.background_saliency = 0.2;
+    s.patches = {{2.0, -1.0, 7.0, 2.5, 0.8},   {12.0, 3.0, 15.0, 6.0, 0.6}, {18.0, -1.0, 22.0, 1.0, 0.9},
+                 {26.0, 5.0, 31.0, 9.0, 0.75}, {34.0, 1.0, 36.0, 4.0, 0.5}, {40.0, -1.0, 46.0, 3.0, 0.85},
+                 {44.0, 6.0, 49.0, 9.0, 0.7}};
+    s.threshold = 5.3e-5;  // open-loop ends at ~1.6-1.7x (median of seeds 1-3)
+    s.alpha = 0.75;
+    s.d_upper = 100.0;
+    s.plan_every = 10.0;
+  } else {
+    std::string names;
+    for (const std::string& known : BuiltinScenarioNames()) names += (names.empty() ? "" : ", ") + known;
+    return NotFoundError("unknown scenario '" + name + "' (built in: " + names + ")");
+  }
+  return s;
+}
+
+}  // namespace oasis::survey

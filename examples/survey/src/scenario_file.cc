@@ -1,0 +1,342 @@
+#include "oasis/survey/scenario_file.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+namespace oasis::survey {
+namespace {
+
+enum class KeyType { kBase, kName, kKind, kDouble, kInt, kOdometrySigma, kRegistrationSigma, kPatch, kPatches };
+
+// One key of the format. The table's order is the order FormatScenario writes them in, each
+// `section` (if any) as a comment before its key.
+struct Key {
+  const char* key;
+  KeyType type;
+  double Scenario::*real = nullptr;
+  int Scenario::*integer = nullptr;
+  const char* section = nullptr;
+};
+
+Key Real(const char* key, double Scenario::*member, const char* section = nullptr) {
+  return {key, KeyType::kDouble, member, nullptr, section};
+}
+Key Integer(const char* key, int Scenario::*member, const char* section = nullptr) {
+  return {key, KeyType::kInt, nullptr, member, section};
+}
+Key Special(const char* key, KeyType type, const char* section = nullptr) {
+  return {key, type, nullptr, nullptr, section};
+}
+
+const std::vector<Key>& Keys() {
+  static const std::vector<Key> keys = {
+      Special("base", KeyType::kBase),
+      Special("name", KeyType::kName),
+      Special("kind", KeyType::kKind),
+      Real("length_u", &Scenario::length_u, "Area and nominal policy"),
+      Real("length_v", &Scenario::length_v),
+      Real("trackline_spacing", &Scenario::trackline_spacing),
+      Real("keyframe_spacing", &Scenario::keyframe_spacing),
+      Real("depth", &Scenario::depth),
+      Real("standoff", &Scenario::standoff),
+      Real("speed", &Scenario::speed),
+      Real("background_saliency", &Scenario::background_saliency, "Imagery"),
+      Special("patch", KeyType::kPatch),
+      Special("patches", KeyType::kPatches),
+      Real("saliency_noise", &Scenario::saliency_noise),
+      Real("footprint", &Scenario::footprint, "True registration model"),
+      Real("registration_max", &Scenario::registration_max),
+      Real("registration_midpoint", &Scenario::registration_midpoint),
+      Real("registration_steepness", &Scenario::registration_steepness),
+      Integer("links_per_keyframe", &Scenario::links_per_keyframe),
+      Special("odometry_sigma", KeyType::kOdometrySigma, "Sensor noise (1 sigma)"),
+      Real("depth_sigma", &Scenario::depth_sigma),
+      Real("attitude_sigma", &Scenario::attitude_sigma),
+      Special("registration_sigma", KeyType::kRegistrationSigma),
+      Real("threshold", &Scenario::threshold, "Mission"),
+      Real("plan_every", &Scenario::plan_every),
+      Real("lookahead", &Scenario::lookahead),
+      Integer("det_every", &Scenario::det_every),
+      Real("alpha", &Scenario::alpha, "Planner"),
+      Real("d_upper", &Scenario::d_upper),
+      Integer("beta", &Scenario::beta),
+      Real("max_edge", &Scenario::max_edge),
+      Real("near_radius", &Scenario::near_radius),
+      Real("min_link_probability", &Scenario::min_link_probability),
+      Integer("iterations", &Scenario::iterations),
+      Real("budget_ms", &Scenario::budget_ms),
+      Integer("gp_refit_every", &Scenario::gp_refit_every),
+  };
+  return keys;
+}
+
+const Key* FindKey(std::string_view name) {
+  for (const Key& key : Keys()) {
+    if (name == key.key) return &key;
+  }
+  return nullptr;
+}
+
+bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+std::string_view Trim(std::string_view text) {
+  while (!text.empty() && IsBlank(text.front())) text.remove_prefix(1);
+  while (!text.empty() && IsBlank(text.back())) text.remove_suffix(1);
+  return text;
+}
+
+// Parses all of `text` with std::from_chars (locale-independent; a leading '+' is accepted).
+// Returns nullptr on success, otherwise what is wrong with the text.
+template <typename T>
+const char* ParseWhole(std::string_view text, T* value, const char* not_parsed, const char* out_of_range) {
+  if (text.size() > 1 && text[0] == '+' && text[1] != '+' && text[1] != '-') text.remove_prefix(1);
+  const char* end = text.data() + text.size();
+  const auto [ptr, error] = std::from_chars(text.data(), end, *value);
+  if (error != std::errc() && error != std::errc::result_out_of_range) return not_parsed;
+  if (ptr != end || text.empty()) return not_parsed;
+  if (error == std::errc::result_out_of_range) return out_of_range;
+  return nullptr;
+}
+
+const char* ParseReal(std::string_view text, double* value) {
+  if (const char* problem = ParseWhole(text, value, "is not a number", "is out of the range of double")) return problem;
+  return std::isfinite(*value) ? nullptr : "is not a finite number";
+}
+
+const char* ParseInteger(std::string_view text, int* value) {
+  return ParseWhole(text, value, "is not an integer", "is out of the range of int");
+}
+
+// Parses `text` as exactly `count` comma-separated numbers; returns "" on success, otherwise
+// what is wrong with it.
+std::string ParseList(std::string_view text, size_t count, const char* what, std::vector<double>* values) {
+  std::vector<std::string_view> items;
+  for (size_t start = 0;;) {
+    const size_t comma = text.find(',', start);
+    items.push_back(Trim(text.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  if (items.size() != count) {
+    return "has " + std::to_string(items.size()) + (items.size() == 1 ? " item" : " items") +
+           ", expected " + std::to_string(count) + " comma-separated numbers (" + what + ")";
+  }
+  values->assign(count, 0.0);
+  for (size_t i = 0; i < count; ++i) {
+    if (items[i].empty()) return "has an empty item " + std::to_string(i + 1);
+    if (const char* problem = ParseReal(items[i], &(*values)[i])) {
+      return "has item " + std::to_string(i + 1) + " '" + std::string(items[i]) + "' that " + problem;
+    }
+  }
+  return "";
+}
+
+class LineContext {
+ public:
+  LineContext(const std::string& source, int line) : source_(source), line_(line) {}
+  std::string Where() const { return source_ + ": line " + std::to_string(line_); }
+  Status Error(std::string_view key, std::string_view text, const std::string& reason) const {
+    return InvalidArgumentError(Where() + ": key '" + std::string(key) + "': '" + std::string(text) +
+                                "' " + reason);
+  }
+
+ private:
+  const std::string& source_;
+  int line_;
+};
+
+std::string Number(double value) {
+  char text[64];
+  const auto [end, error] = std::to_chars(text, text + sizeof(text), value);  // shortest round trip
+  if (error != std::errc()) return "nan";  // cannot happen with 64 characters
+  return std::string(text, end);
+}
+
+std::string NumberList(const double* values, size_t count) {
+  std::string text;
+  for (size_t i = 0; i < count; ++i) text += (i == 0 ? "" : ", ") + Number(values[i]);
+  return text;
+}
+
+}  // namespace
+
+StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_name) {
+  Scenario scenario;
+  std::map<std::string, int> first_line;  // key -> the line it was first given on
+  int first_key_line = 0;
+  std::string first_key;
+  bool patches_replaced = false;
+  std::string raw;
+  int line_number = 0;
+  while (std::getline(in, raw)) {
+    ++line_number;
+    std::string_view line = raw;
+    if (line_number == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 BOM
+    const size_t hash = line.find('#');
+    if (hash != std::string_view::npos) line = line.substr(0, hash);
+    line = Trim(line);
+    if (line.empty()) continue;
+
+    const LineContext at(source_name, line_number);
+    const size_t equals = line.find('=');
+    if (equals == std::string_view::npos) {
+      return InvalidArgumentError(at.Where() + ": '" + std::string(line) +
+                                  "' has no '=' (expected key = value)");
+    }
+    const std::string_view key_text = Trim(line.substr(0, equals));
+    const std::string_view value = Trim(line.substr(equals + 1));
+    if (key_text.empty()) {
+      return InvalidArgumentError(at.Where() + ": '" + std::string(line) + "' has no key before '='");
+    }
+    const std::string key(key_text);
+    const Key* entry = FindKey(key);
+    if (entry == nullptr) {
+      return InvalidArgumentError(at.Where() + ": unknown key '" + key + "' in '" + std::string(line) +
+                                  "' (docs/scenario_file.md lists the keys)");
+    }
+    if (value.empty()) {
+      return InvalidArgumentError(at.Where() + ": key '" + key + "': empty value (expected a value after '=')");
+    }
+
+    const auto seen = first_line.find(key);
+    if (seen != first_line.end() && entry->type != KeyType::kPatch) {
+      return at.Error(key, value,
+                      "repeats the key (given on lines " + std::to_string(seen->second) + " and " +
+                          std::to_string(line_number) + ")");
+    }
+    if (seen == first_line.end()) first_line.emplace(key, line_number);
+    if (first_key_line == 0) {
+      first_key_line = line_number;
+      first_key = key;
+    }
+
+    switch (entry->type) {
+      case KeyType::kBase: {
+        if (first_key_line != line_number) {
+          return at.Error(key, value,
+                          "comes too late: 'base' must be the first key (line " +
+                              std::to_string(first_key_line) + " has '" + first_key + "')");
+        }
+        StatusOr<Scenario> base = BuiltinScenario(std::string(value));
+        if (!base.ok()) return at.Error(key, value, "is not a built-in scenario: " + base.status().message());
+        scenario = std::move(base).value();
+        break;
+      }
+      case KeyType::kName:
+        scenario.name = std::string(value);
+        break;
+      case KeyType::kKind: {
+        StatusOr<SurveyKind> kind = ParseSurveyKind(std::string(value));
+        if (!kind.ok()) return at.Error(key, value, "is not a survey kind (seafloor or hull)");
+        scenario.kind = *kind;
+        break;
+      }
+      case KeyType::kDouble:
+        if (const char* problem = ParseReal(value, &(scenario.*entry->real))) return at.Error(key, value, problem);
+        break;
+      case KeyType::kInt:
+        if (const char* problem = ParseInteger(value, &(scenario.*entry->integer))) return at.Error(key, value, problem);
+        break;
+      case KeyType::kOdometrySigma:
+      case KeyType::kRegistrationSigma: {
+        const bool odometry = entry->type == KeyType::kOdometrySigma;
+        std::vector<double> values;
+        const std::string problem =
+            odometry ? ParseList(value, 6, "x, y, z, roll, pitch, yaw", &values)
+                     : ParseList(value, 3, "azimuth, elevation, rotation", &values);
+        if (!problem.empty()) return at.Error(key, value, problem);
+        if (odometry) {
+          std::copy(values.begin(), values.end(), scenario.odometry_sigma.begin());
+        } else {
+          std::copy(values.begin(), values.end(), scenario.registration_sigma.begin());
+        }
+        break;
+      }
+      case KeyType::kPatch: {
+        if (const auto none = first_line.find("patches"); none != first_line.end()) {
+          return at.Error(key, value,
+                          "conflicts with 'patches = none' on line " + std::to_string(none->second));
+        }
+        std::vector<double> v;
+        const std::string problem = ParseList(value, 5, "u_min, v_min, u_max, v_max, saliency", &v);
+        if (!problem.empty()) return at.Error(key, value, problem);
+        if (!patches_replaced) {
+          scenario.patches.clear();
+          patches_replaced = true;
+        }
+        scenario.patches.push_back({v[0], v[1], v[2], v[3], v[4]});
+        break;
+      }
+      case KeyType::kPatches: {
+        if (value != "none") return at.Error(key, value, "is not 'none' (give each patch on a 'patch' line)");
+        if (const auto patch = first_line.find("patch"); patch != first_line.end()) {
+          return at.Error(key, value, "conflicts with the 'patch' line " + std::to_string(patch->second));
+        }
+        scenario.patches.clear();
+        break;
+      }
+    }
+  }
+  if (in.bad()) return UnavailableError(source_name + ": read error after line " + std::to_string(line_number));
+  OASIS_RETURN_IF_ERROR(scenario.Validate().WithContext(source_name));
+  return scenario;
+}
+
+StatusOr<Scenario> ReadScenarioFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    return NotFoundError("cannot open scenario file '" + path + "': it is a directory");
+  }
+  std::ifstream in(path);
+  if (!in.is_open()) return NotFoundError("cannot open scenario file '" + path + "'");
+  return ParseScenario(in, path);
+}
+
+std::string FormatScenario(const Scenario& scenario) {
+  std::ostringstream out;
+  out << "# oasis scenario file (docs/scenario_file.md)\n";
+  for (const Key& key : Keys()) {
+    if (key.section != nullptr) out << "\n# " << key.section << "\n";
+    switch (key.type) {
+      case KeyType::kBase:
+      case KeyType::kPatches:
+        break;
+      case KeyType::kName:
+        out << "name = " << scenario.name << "\n";
+        break;
+      case KeyType::kKind:
+        out << "kind = " << ToString(scenario.kind) << "\n";
+        break;
+      case KeyType::kDouble:
+        out << key.key << " = " << Number(scenario.*key.real) << "\n";
+        break;
+      case KeyType::kInt:
+        out << key.key << " = " << scenario.*key.integer << "\n";
+        break;
+      case KeyType::kOdometrySigma:
+        out << key.key << " = " << NumberList(scenario.odometry_sigma.data(), 6) << "\n";
+        break;
+      case KeyType::kRegistrationSigma:
+        out << key.key << " = " << NumberList(scenario.registration_sigma.data(), 3) << "\n";
+        break;
+      case KeyType::kPatch:
+        if (scenario.patches.empty()) out << "patches = none\n";
+        for (const SaliencyPatch& p : scenario.patches) {
+          const double values[5] = {p.u_min, p.v_min, p.u_max, p.v_max, p.saliency};
+          out << "patch = " << NumberList(values, 5) << "\n";
+        }
+        break;
+    }
+  }
+  return out.str();
+}
+
+}  // namespace oasis::survey

@@ -1,0 +1,123 @@
+#include "oasis/survey/slam_session.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "oasis/core/covariance_recovery.h"
+#include "oasis/factors/attitude_factor.h"
+#include "oasis/factors/depth_factor.h"
+#include "oasis/planning/path_evaluator.h"
+
+namespace oasis::survey {
+namespace {
+
+// The prior anchoring the first keyframe: 1 mm and 1 mrad.
+constexpr double kStartSigma = 1e-3;
+// Links are proposed only between keyframes whose estimates are at least this far apart, metres.
+constexpr double kMinimumLinkBaseline = 0.2;
+
+template <int N>
+Eigen::Matrix<double, N, N> InformationOf(const Eigen::Matrix<double, N, 1>& sigmas) {
+  return sigmas.cwiseProduct(sigmas).cwiseInverse().asDiagonal();
+}
+
+// The plane the survey lies in: chart distance is distance in it (seafloor: x-y; hull: x-z).
+Eigen::Vector2d InPlane(const Scenario& scenario, const Eigen::Vector3d& p) {
+  return scenario.kind == SurveyKind::kSeafloor ? Eigen::Vector2d(p.x(), p.y())
+                                                : Eigen::Vector2d(p.x(), p.z());
+}
+
+}  // namespace
+
+SlamSession::SlamSession(const Scenario& scenario, const Pose3& T_v_c, const Pose3& start)
+    : scenario_(scenario), T_v_c_(T_v_c), start_(start) {
+  const auto& o = scenario.odometry_sigma;
+  odometry_information_ = InformationOf<6>((Vector6d() << o[0], o[1], o[2], o[3], o[4], o[5]).finished());
+  const auto& r = scenario.registration_sigma;
+  registration_information_ =
+      InformationOf<5>((Eigen::Matrix<double, 5, 1>() << r[0], r[1], r[2], r[2], r[2]).finished());
+}
+
+Status SlamSession::AddKeyframe(NodeId id, const KeyframeMeasurement& measurement) {
+  NodeMetadata metadata;
+  metadata.time = measurement.time;
+  metadata.local_saliency = std::clamp(measurement.saliency, 0.0, 1.0);
+  if (latest_ < 0) {
+    OASIS_RETURN_IF_ERROR(graph_.AddNode(id, start_, metadata));
+    OASIS_RETURN_IF_ERROR(
+        graph_.AddPrior(id, start_, Matrix6d::Identity() / (kStartSigma * kStartSigma)).status());
+  } else {
+    const Pose3 guess = Estimate(latest_) * measurement.odometry;
+    OASIS_RETURN_IF_ERROR(graph_.AddNode(id, guess, metadata));
+    // Variance grows with distance: a step of s metres has Δd/s times the per-step information.
+    const double scale = scenario_.keyframe_spacing / std::max(measurement.step_length, 1e-3);
+    OASIS_RETURN_IF_ERROR(
+        graph_.AddRelativePose(latest_, id, measurement.odometry, scale * odometry_information_).status());
+  }
+  OASIS_ASSIGN_OR_RETURN(DepthFactor depth,
+                         DepthFactor::Create(measurement.depth, 1.0 / std::pow(scenario_.depth_sigma, 2)));
+  OASIS_RETURN_IF_ERROR(graph_.AddFactor(std::make_shared<DepthFactor>(depth), {id}).status());
+  OASIS_ASSIGN_OR_RETURN(
+      AttitudeFactor attitude,
+      AttitudeFactor::Create(measurement.roll, measurement.pitch,
+                             Eigen::Matrix2d::Identity() / std::pow(scenario_.attitude_sigma, 2)));
+  OASIS_RETURN_IF_ERROR(graph_.AddFactor(std::make_shared<AttitudeFactor>(attitude), {id}).status());
+  latest_ = id;
+  return Status::Ok();
+}
+
+std::vector<NodeId> SlamSession::ProposeLinks(NodeId current,
+                                              const std::vector<double>& path_lengths) const {
+  const Eigen::Vector2d here = InPlane(scenario_, Estimate(current).translation);
+  std::vector<std::pair<double, NodeId>> overlapping;
+  for (NodeId id = 0; id < current; ++id) {
+    if (path_lengths[current] - path_lengths[id] < 2.0 * scenario_.footprint) continue;
+    const double distance = (InPlane(scenario_, Estimate(id).translation) - here).norm();
+    // Near-coincident estimates give an ill-defined bearing: not proposed (kMinimumLinkBaseline).
+    if (distance < scenario_.footprint && distance >= kMinimumLinkBaseline) overlapping.emplace_back(distance, id);
+  }
+  std::sort(overlapping.begin(), overlapping.end());
+  std::vector<NodeId> links;
+  for (const auto& [distance, id] : overlapping) {
+    if (static_cast<int>(links.size()) >= scenario_.links_per_keyframe) break;
+    links.push_back(id);
+  }
+  return links;
+}
+
+Status SlamSession::AddRegistration(NodeId target, NodeId current,
+                                    const CameraRegistrationMeasurement& measurement) {
+  OASIS_ASSIGN_OR_RETURN(CameraRegistrationFactor factor,
+                         CameraRegistrationFactor::Create(measurement, registration_information_, T_v_c_));
+  return graph_.AddFactor(std::make_shared<CameraRegistrationFactor>(factor), {target, current}).status();
+}
+
+Status SlamSession::Optimize() {
+  SolveOptions options;
+  options.max_iterations = 20;
+  OASIS_ASSIGN_OR_RETURN(const SolveSummary summary, graph_.Optimize(options));
+  if (!summary.usable) return InternalError("SLAM optimization failed: " + summary.termination);
+  return Status::Ok();
+}
+
+StatusOr<std::shared_ptr<const InformationSnapshot>> SlamSession::Snapshot() {
+  if (snapshot_ == nullptr || snapshot_revision_ != graph_.revision()) {
+    OASIS_ASSIGN_OR_RETURN(snapshot_, graph_.TakeSnapshot());
+    snapshot_revision_ = graph_.revision();
+  }
+  return snapshot_;
+}
+
+StatusOr<double> SlamSession::Uncertainty(NodeId id) {
+  OASIS_ASSIGN_OR_RETURN(std::shared_ptr<const InformationSnapshot> snapshot, Snapshot());
+  OASIS_ASSIGN_OR_RETURN(const CovarianceRecovery covariance, CovarianceRecovery::Create(snapshot));
+  OASIS_ASSIGN_OR_RETURN(const Matrix6d marginal, covariance.Marginal(id));
+  return Utility(marginal, UtilityCriterion::kDeterminant);
+}
+
+Pose3 SlamSession::Estimate(NodeId id) const {
+  const StatusOr<Pose3> estimate = graph_.Estimate(id);
+  return estimate.ok() ? *estimate : Pose3();
+}
+
+}  // namespace oasis::survey

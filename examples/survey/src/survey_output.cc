@@ -1,0 +1,141 @@
+#include "oasis/survey/survey_output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "oasis/core/atomic_file.h"
+
+namespace oasis::survey {
+namespace {
+
+double Median(std::vector<double> values) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+               values.end());
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+}  // namespace
+
+void WriteSummaryFields(const SurveySummary& summary, JsonWriter* json) {
+  json->Key("path_length_m").Double(summary.path_length_m);
+  json->Key("exploration_mean_uncertainty_fraction").Double(summary.exploration_mean_uncertainty_fraction);
+  json->Key("exploration_max_uncertainty_fraction").Double(summary.exploration_max_uncertainty_fraction);
+  json->Key("final_uncertainty_fraction").Double(summary.final_uncertainty_fraction);
+  json->Key("loop_closures").Int(summary.loop_closures);
+  json->Key("revisits").Int(summary.revisits);
+  json->Key("keyframes").Int(summary.keyframes);
+  json->Key("final_rmse_m").Double(summary.final_rmse_m);
+}
+
+SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries) {
+  const auto median_of = [&](auto field) {
+    std::vector<double> values;
+    for (const SurveySummary& s : summaries) values.push_back(static_cast<double>(s.*field));
+    return Median(values);
+  };
+  SurveySummary m;
+  m.path_length_m = median_of(&SurveySummary::path_length_m);
+  m.exploration_mean_uncertainty_fraction = median_of(&SurveySummary::exploration_mean_uncertainty_fraction);
+  m.exploration_max_uncertainty_fraction = median_of(&SurveySummary::exploration_max_uncertainty_fraction);
+  m.final_uncertainty_fraction = median_of(&SurveySummary::final_uncertainty_fraction);
+  m.loop_closures = static_cast<int>(std::lround(median_of(&SurveySummary::loop_closures)));
+  m.revisits = static_cast<int>(std::lround(median_of(&SurveySummary::revisits)));
+  m.keyframes = static_cast<int>(std::lround(median_of(&SurveySummary::keyframes)));
+  m.final_rmse_m = median_of(&SurveySummary::final_rmse_m);
+  m.threshold = summaries.empty() ? 0.0 : summaries.front().threshold;
+  return m;
+}
+
+PredictionErrors ComputePredictionErrors(const SurveyResult& result) {
+  std::vector<double> uncertainty, length;
+  for (const PlanningEventRecord& event : result.planning_events) {
+    if (!std::isfinite(event.actual_uncertainty) || !(event.actual_length > 0.0)) continue;
+    uncertainty.push_back(std::abs(event.predicted_uncertainty - event.actual_uncertainty) /
+                          event.actual_uncertainty);
+    length.push_back(std::abs(event.predicted_length - event.actual_length) / event.actual_length);
+  }
+  return {Median(uncertainty), Median(length), static_cast<int>(uncertainty.size())};
+}
+
+std::string SummaryJson(const SurveyResult& result) {
+  const SurveySummary summary = result.Summarize();
+  const PredictionErrors errors = ComputePredictionErrors(result);
+  JsonWriter json;
+  json.BeginObject();
+  WriteSummaryFields(summary, &json);
+  json.Key("scenario").String(result.scenario);
+  json.Key("strategy").String(ToString(result.strategy));
+  json.Key("seed").Int(result.seed);
+  json.Key("threshold_m_rad").Double(result.threshold);
+  json.Key("wall_seconds").Double(result.wall_seconds);
+  json.Key("prediction").BeginObject();
+  json.Key("events_compared").Int(errors.events);
+  json.Key("median_uncertainty_relative_error").Double(errors.median_uncertainty_relative_error);
+  json.Key("median_length_relative_error").Double(errors.median_length_relative_error);
+  json.EndObject();
+  json.Key("planning_events").BeginArray();
+  for (const PlanningEventRecord& e : result.planning_events) {
+    json.BeginObject();
+    json.Key("keyframe").Int(e.keyframe);
+    json.Key("path_length_m").Double(e.path_length);
+    json.Key("candidates_propagated").Int(e.candidates_propagated);
+    json.Key("candidates_processed").Int(e.candidates_processed);
+    json.Key("iterations").Int(e.iterations);
+    json.Key("total_seconds").Double(e.total_seconds);
+    json.Key("seconds_to_best").Double(e.seconds_to_best);
+    json.Key("action").String(e.action);
+    json.Key("predicted_uncertainty").Double(e.predicted_uncertainty);
+    json.Key("predicted_length_m").Double(e.predicted_length);
+    json.Key("actual_uncertainty").Double(e.actual_uncertainty);
+    json.Key("actual_length_m").Double(e.actual_length);
+    json.EndObject();
+  }
+  json.EndArray();
+  json.EndObject();
+  return json.str() + "\n";
+}
+
+std::string TrajectoryCsv(const SurveyResult& result) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "id,time_s,path_length_m,mode,true_x,true_y,true_z,online_x,online_y,online_z,final_x,final_y,"
+         "final_z,measured_saliency,true_saliency,uncertainty,uncertainty_fraction\n";
+  for (const KeyframeRecord& k : result.keyframes) {
+    out << k.id << ',' << k.time << ',' << k.path_length << ',' << ToString(k.mode);
+    for (const Eigen::Vector3d* p : {&k.true_position, &k.online_estimate, &k.final_estimate}) {
+      out << ',' << p->x() << ',' << p->y() << ',' << p->z();
+    }
+    out << ',' << k.measured_saliency << ',' << k.true_saliency << ',' << k.uncertainty << ','
+        << k.uncertainty / result.threshold << '\n';
+  }
+  return out.str();
+}
+
+std::string UncertaintyCsv(const SurveyResult& result) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "path_length_m,uncertainty,uncertainty_fraction,mode\n";
+  for (const KeyframeRecord& k : result.keyframes) {
+    out << k.path_length << ',' << k.uncertainty << ',' << k.uncertainty / result.threshold << ','
+        << ToString(k.mode) << '\n';
+  }
+  return out.str();
+}
+
+Status WriteSurveyFiles(const SurveyResult& result, const std::string& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) return InvalidArgumentError("cannot create directory '" + directory + "': " + error.message());
+  const std::filesystem::path dir(directory);
+  OASIS_RETURN_IF_ERROR(WriteFileAtomically((dir / "summary.json").string(), SummaryJson(result)));
+  OASIS_RETURN_IF_ERROR(WriteFileAtomically((dir / "trajectory.csv").string(), TrajectoryCsv(result)));
+  OASIS_RETURN_IF_ERROR(WriteFileAtomically((dir / "uncertainty.csv").string(), UncertaintyCsv(result)));
+  return Status::Ok();
+}
+
+}  // namespace oasis::survey

@@ -1,0 +1,35 @@
+#include "oasis/survey/survey_result.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace oasis::survey {
+
+const char* ToString(Mode mode) { return mode == Mode::kExplore ? "explore" : "revisit"; }
+
+SurveySummary SurveyResult::Summarize() const {
+  SurveySummary summary;
+  summary.threshold = threshold;
+  summary.keyframes = static_cast<int>(keyframes.size());
+  summary.revisits = static_cast<int>(revisits.size());
+  for (const RegistrationRecord& registration : registrations) summary.loop_closures += registration.success;
+  if (keyframes.empty()) return summary;
+  summary.path_length_m = keyframes.back().path_length;
+  summary.final_uncertainty_fraction = keyframes.back().uncertainty / threshold;
+  double sum = 0.0, squared_error = 0.0;
+  int exploring = 0;
+  for (const KeyframeRecord& keyframe : keyframes) {
+    squared_error += (keyframe.final_estimate - keyframe.true_position).squaredNorm();
+    if (keyframe.mode != Mode::kExplore) continue;
+    const double fraction = keyframe.uncertainty / threshold;
+    sum += fraction;
+    summary.exploration_max_uncertainty_fraction =
+        std::max(summary.exploration_max_uncertainty_fraction, fraction);
+    ++exploring;
+  }
+  summary.exploration_mean_uncertainty_fraction = exploring > 0 ? sum / exploring : 0.0;
+  summary.final_rmse_m = std::sqrt(squared_error / keyframes.size());
+  return summary;
+}
+
+}  // namespace oasis::survey

@@ -1,0 +1,485 @@
+#include "oasis/survey/survey_simulator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <random>
+#include <sstream>
+
+#include <glog/logging.h>
+
+#include "oasis/core/so3.h"
+#include "oasis/planning/link_model.h"
+#include "oasis/planning/saliency_gp_fit.h"
+#include "oasis/plugins/active_slam_plugin.h"
+#include "oasis/plugins/plugin_host.h"
+#include "oasis/plugins/plugin_registry.h"
+#include "oasis/survey/nominal_policy.h"
+#include "oasis/survey/pdn_planner.h"
+
+namespace oasis::survey {
+namespace {
+
+// Registrations need a baseline: below this (metres, true) the 5-DOF bearing is ill-defined (near
+// pure rotation) and the image pair is not tried.
+constexpr double kMinimumBaseline = 0.2;
+// The planner samples the chart grown by this margin, metres (our choice).
+constexpr double kRegionMargin = 1.0;
+// A runaway guard: a survey stops with an error after this many times the policy's keyframes.
+constexpr int kMaxKeyframeFactor = 20;
+
+std::string Join(const std::array<double, 6>& values) {
+  std::ostringstream out;
+  out.precision(17);
+  for (size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
+  return out.str();
+}
+
+std::string Number(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+// Roll and pitch of R_w_v (ZYX Euler angles, docs/conventions.md).
+void RollPitch(const Eigen::Quaterniond& rotation, double* roll, double* pitch) {
+  const Eigen::Matrix3d R = rotation.toRotationMatrix();
+  *pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  *roll = std::atan2(R(2, 1), R(2, 2));
+}
+
+// A pending planning event: resolved when exploration reaches the end of its look-ahead.
+struct PendingEvent {
+  int index = 0;             // into planning_events
+  double policy_end = 0.0;   // arc length of the last look-ahead pose
+  double path_at_event = 0.0;
+};
+
+}  // namespace
+
+class SurveySimulator::Impl {
+ public:
+  Impl(const Scenario& scenario, Strategy strategy, unsigned seed)
+      : world_(scenario),
+        scenario_(world_.scenario()),
+        strategy_(strategy),
+        seed_(seed),
+        policy_(world_),
+        rng_(seed),
+        T_v_c_(world_.CameraExtrinsic()),
+        T_true_(world_.PositionAt(0.0, 0.0), world_.NominalRotation()),
+        slam_(scenario_, T_v_c_, T_true_) {}
+
+  StatusOr<SurveyResult> Run(const ProgressCallback& progress);
+  const World& world() const { return world_; }
+  std::shared_ptr<const SaliencyGp> final_saliency() const { return final_saliency_; }
+
+ private:
+  Status SetUpPlugin();
+  // One keyframe toward `target` (estimate frame); false when the step is too short to take.
+  StatusOr<bool> StepTo(const Eigen::Vector3d& target, Mode mode);
+  Status AttemptRegistrations(NodeId id);
+  // The strategy's decision at the current exploring keyframe; may fill route_.
+  Status Decide();
+  Status PlanProposed(NodeId current);
+  Status PlanPdn(NodeId current, double uncertainty);
+  void StartRevisit(std::vector<Eigen::Vector3d> waypoints, double planned_length);
+  Eigen::Vector3d NextRoutePoint();
+  void ResolvePendingEvents();
+  Status FitFinalSaliency();
+  double Gaussian(double sigma) { return sigma * normal_(rng_); }
+
+  World world_;
+  const Scenario& scenario_;
+  Strategy strategy_;
+  unsigned seed_;
+  NominalPolicy policy_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+  Pose3 T_v_c_;
+  Pose3 T_true_;
+  SlamSession slam_;
+
+  PluginRegistry registry_;
+  PluginHost host_;
+  ActiveSlamPlugin* plugin_ = nullptr;
+  LinkModel pdn_link_model_;
+
+  SurveyResult result_;
+  std::vector<Pose3> true_poses_;
+  std::vector<double> path_lengths_;  // per keyframe id
+  double path_length_ = 0.0;
+  double time_ = 0.0;
+  double policy_s_ = 0.0;              // arc length reached on the nominal policy
+  double last_decision_s_ = -1.0;
+  double exploration_since_event_ = 0.0;
+  int next_trackline_end_ = 0;         // the first trackline whose end is not yet handled
+  bool at_trackline_end_ = false;
+  std::deque<Eigen::Vector3d> route_;  // a revisit in progress
+  std::vector<PendingEvent> pending_;
+  std::shared_ptr<const SaliencyGp> final_saliency_;
+};
+
+Status SurveySimulator::Impl::SetUpPlugin() {
+  OASIS_RETURN_IF_ERROR(RegisterBuiltinPlugins(&registry_));
+  OASIS_ASSIGN_OR_RETURN(PluginPtr plugin, registry_.Create(ActiveSlamPlugin::kName));
+  const Scenario& s = scenario_;
+  const bool seafloor = s.kind == SurveyKind::kSeafloor;
+  // The sampled region in survey-frame coordinates (seafloor: world x, y; hull: x and world z).
+  const double a0 = -kRegionMargin;
+  const double b0 = seafloor ? -kRegionMargin : -(s.depth + s.length_v) - kRegionMargin;
+  const std::string region = Number(a0) + "," + Number(b0) + "," + Number(s.length_u + 2 * kRegionMargin) +
+                             "," + Number(s.length_v + 2 * kRegionMargin);
+  PluginConfig config;
+  const std::vector<std::pair<std::string, std::string>> values = {
+      {"alpha", Number(s.alpha)},
+      {"threshold", Number(s.threshold)},
+      {"d_upper", Number(s.d_upper)},
+      {"beta", std::to_string(s.beta)},
+      {"max_edge", Number(s.max_edge)},
+      {"near_radius", Number(s.near_radius)},
+      {"spacing", Number(s.keyframe_spacing)},
+      {"links", std::to_string(s.links_per_keyframe)},
+      {"min_link_probability", Number(s.min_link_probability)},
+      {"seed", std::to_string(seed_)},
+      {"budget_ms", Number(s.budget_ms)},
+      {"iterations", std::to_string(s.iterations)},
+      {"keyframe_spacing", Number(s.keyframe_spacing)},
+      {"trackline_spacing", Number(s.trackline_spacing)},
+      {"survey_plane", seafloor ? "horizontal" : "vertical"},
+      {"fit_gp_every", std::to_string(s.gp_refit_every)},
+      {"footprint", Number(s.footprint)},
+      {"odometry_sigma", Join(s.odometry_sigma)},
+      {"registration_sigma", Number(s.registration_sigma[0]) + "," + Number(s.registration_sigma[1]) +
+                                 "," + Number(s.registration_sigma[2])},
+      {"depth_sigma", Number(s.depth_sigma)},
+      {"attitude_sigma", Number(s.attitude_sigma)},
+      {"camera", seafloor ? "down" : "forward"},
+      {"region", region},
+  };
+  for (const auto& [key, value] : values) OASIS_RETURN_IF_ERROR(config.Set(key, value));
+  OASIS_RETURN_IF_ERROR(host_.Add(std::move(plugin), config));
+  OASIS_RETURN_IF_ERROR(host_.StartAll());
+  plugin_ = host_.Find<ActiveSlamPlugin>(ActiveSlamPlugin::kName);
+  if (plugin_ == nullptr) return InternalError("the active SLAM plugin is missing from the host");
+  return Status::Ok();
+}
+
+StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode mode) {
+  const bool first = true_poses_.empty();
+  KeyframeMeasurement measurement;
+  if (!first) {
+    const NodeId previous = static_cast<NodeId>(true_poses_.size()) - 1;
+    const Pose3 T_estimate = slam_.Estimate(previous);
+    const Pose3 T_command(target, world_.NominalRotation());
+    measurement.odometry = T_estimate.Inverse() * T_command;
+    measurement.step_length = (target - T_estimate.translation).norm();
+    if (measurement.step_length < 1e-4) return false;
+    // The vehicle really moves by the command perturbed in its own frame: T · Z · Exp(ε).
+    const double scale = std::sqrt(measurement.step_length / scenario_.keyframe_spacing);
+    const auto& sigma = scenario_.odometry_sigma;
+    const Eigen::Vector3d noise_translation(Gaussian(sigma[0]), Gaussian(sigma[1]), Gaussian(sigma[2]));
+    const Eigen::Vector3d noise_rotation(Gaussian(sigma[3]), Gaussian(sigma[4]), Gaussian(sigma[5]));
+    const Pose3 noise(scale * noise_translation, ExpQuaternion(scale * noise_rotation));
+    T_true_ = T_true_ * measurement.odometry * noise;
+    T_true_.rotation.normalize();
+    path_length_ += measurement.step_length;
+    time_ += measurement.step_length / scenario_.speed;
+  }
+  const NodeId id = static_cast<NodeId>(true_poses_.size());
+  if (id >= kMaxKeyframeFactor * (policy_.length() / scenario_.keyframe_spacing + 10)) {
+    return InternalError("survey did not finish within " + std::to_string(id) + " keyframes");
+  }
+  const Eigen::Vector2d chart = world_.ChartOf(T_true_.translation);
+  const double true_saliency = world_.TrueSaliency(chart.x(), chart.y());
+  double roll = 0.0, pitch = 0.0;
+  RollPitch(T_true_.rotation, &roll, &pitch);
+  measurement.depth = T_true_.translation.z() + Gaussian(scenario_.depth_sigma);
+  measurement.roll = roll + Gaussian(scenario_.attitude_sigma);
+  measurement.pitch = pitch + Gaussian(scenario_.attitude_sigma);
+  measurement.saliency = std::clamp(true_saliency + Gaussian(scenario_.saliency_noise), 0.0, 1.0);
+  measurement.time = time_;
+  const Status added = slam_.AddKeyframe(id, measurement);
+  if (!added.ok()) return added.WithContext("keyframe " + std::to_string(id));
+  true_poses_.push_back(T_true_);
+  path_lengths_.push_back(path_length_);
+
+  const Status registered = AttemptRegistrations(id);
+  if (!registered.ok()) return registered.WithContext("keyframe " + std::to_string(id));
+  const StatusOr<double> uncertainty = slam_.Uncertainty(id);
+  if (!uncertainty.ok()) return uncertainty.status().WithContext("keyframe " + std::to_string(id));
+
+  KeyframeRecord record;
+  record.id = id;
+  record.time = time_;
+  record.path_length = path_length_;
+  record.mode = mode;
+  record.true_position = T_true_.translation;
+  record.online_estimate = slam_.Estimate(id).translation;
+  record.measured_saliency = measurement.saliency;
+  record.true_saliency = true_saliency;
+  record.uncertainty = *uncertainty;
+  result_.keyframes.push_back(record);
+  return true;
+}
+
+Status SurveySimulator::Impl::AttemptRegistrations(NodeId id) {
+  bool closed = false;
+  for (const NodeId target : slam_.ProposeLinks(id, path_lengths_)) {
+    const Pose3& T_target = true_poses_[target];
+    const double baseline = (T_target.translation - T_true_.translation).norm();
+    const KeyframeRecord& target_record = result_.keyframes[target];
+    const Eigen::Vector2d chart = world_.ChartOf(T_true_.translation);
+    const double true_saliency = world_.TrueSaliency(chart.x(), chart.y());
+    const bool overlap = world_.Overlap(T_target.translation, T_true_.translation) && baseline >= kMinimumBaseline;
+    const double p = overlap ? world_.RegistrationProbability(target_record.true_saliency, true_saliency) : 0.0;
+    const bool success = uniform_(rng_) < p;
+    result_.registrations.push_back({target, id, success});
+    const double measured_current = slam_.graph().Metadata(id)->local_saliency;
+    if (plugin_ != nullptr) {
+      OASIS_RETURN_IF_ERROR(
+          plugin_->RecordRegistrationAttempt(target_record.measured_saliency, measured_current, success));
+    }
+    OASIS_RETURN_IF_ERROR(pdn_link_model_.RecordAttempt(target_record.measured_saliency, measured_current, success));
+    if (!success) continue;
+    OASIS_ASSIGN_OR_RETURN(CameraRegistrationMeasurement measurement,
+                           CameraRegistrationFactor::Predict(T_target, T_true_, T_v_c_));
+    const auto& sigma = scenario_.registration_sigma;
+    measurement.azimuth += Gaussian(sigma[0]);
+    measurement.elevation = std::clamp(measurement.elevation + Gaussian(sigma[1]), -M_PI / 2, M_PI / 2);
+    measurement.R_ca_cb =
+        (measurement.R_ca_cb * ExpQuaternion(Eigen::Vector3d(Gaussian(sigma[2]), Gaussian(sigma[2]),
+                                                             Gaussian(sigma[2]))))
+            .normalized();
+    OASIS_RETURN_IF_ERROR(slam_.AddRegistration(target, id, measurement));
+    closed = true;
+  }
+  if (closed) OASIS_RETURN_IF_ERROR(slam_.Optimize());
+  return Status::Ok();
+}
+
+void SurveySimulator::Impl::StartRevisit(std::vector<Eigen::Vector3d> waypoints, double planned_length) {
+  const NodeId current = static_cast<NodeId>(true_poses_.size()) - 1;
+  result_.revisits.push_back({current, result_.keyframes.back().uncertainty, planned_length});
+  route_.assign(waypoints.begin(), waypoints.end());
+}
+
+Eigen::Vector3d SurveySimulator::Impl::NextRoutePoint() {
+  // Δd along the route from the current estimate, consuming the waypoints passed.
+  Eigen::Vector3d point = slam_.Estimate(static_cast<NodeId>(true_poses_.size()) - 1).translation;
+  double remaining = scenario_.keyframe_spacing;
+  while (remaining > 1e-9 && !route_.empty()) {
+    const double distance = (route_.front() - point).norm();
+    if (distance <= remaining) {
+      point = route_.front();
+      remaining -= distance;
+      route_.pop_front();
+    } else {
+      point += (route_.front() - point) * (remaining / distance);
+      remaining = 0.0;
+    }
+  }
+  return point;
+}
+
+Status SurveySimulator::Impl::Decide() {
+  if (policy_s_ == last_decision_s_) return Status::Ok();
+  last_decision_s_ = policy_s_;
+  const NodeId current = static_cast<NodeId>(true_poses_.size()) - 1;
+  const bool survey_left = policy_s_ < policy_.length() - 1e-9;
+  switch (strategy_) {
+    case Strategy::kOpenLoop:
+      return Status::Ok();
+    case Strategy::kDeterministic: {
+      if (!at_trackline_end_ || !survey_left) return Status::Ok();
+      const int k = next_trackline_end_ - 1;  // the trackline just finished
+      if ((k + 1) % scenario_.det_every != 0) return Status::Ok();
+      const Eigen::Vector3d start = policy_.PointAt(policy_.TracklineStart(k));
+      const Eigen::Vector3d end = policy_.PointAt(policy_.TracklineEnd(k));
+      StartRevisit({start, end}, 2.0 * (end - start).norm());
+      return Status::Ok();
+    }
+    case Strategy::kPdn: {
+      const double uncertainty = result_.keyframes.back().uncertainty;
+      if (!survey_left || uncertainty <= scenario_.threshold) return Status::Ok();
+      if (!result_.revisits.empty() && exploration_since_event_ < scenario_.plan_every) return Status::Ok();
+      return PlanPdn(current, uncertainty);
+    }
+    case Strategy::kProposed:
+      if (!survey_left || !(at_trackline_end_ || exploration_since_event_ >= scenario_.plan_every)) {
+        return Status::Ok();
+      }
+      exploration_since_event_ = 0.0;
+      return PlanProposed(current);
+  }
+  return Status::Ok();
+}
+
+Status SurveySimulator::Impl::PlanPdn(NodeId current, double uncertainty) {
+  OASIS_ASSIGN_OR_RETURN(std::shared_ptr<const InformationSnapshot> snapshot, slam_.Snapshot());
+  PdnInputs inputs;
+  inputs.T_v_c = T_v_c_;
+  inputs.odometry_information = slam_.odometry_information();
+  inputs.odometry_step_length = scenario_.keyframe_spacing;
+  inputs.registration_information = slam_.registration_information();
+  inputs.min_path_gap = 2.0 * scenario_.footprint;
+  inputs.depth_sigma = scenario_.depth_sigma;
+  inputs.attitude_sigma = scenario_.attitude_sigma;
+  OASIS_ASSIGN_OR_RETURN(const std::optional<PdnChoice> choice,
+                         ChoosePdnTarget(snapshot, current, path_lengths_, pdn_link_model_, inputs));
+  exploration_since_event_ = 0.0;
+  VLOG(1) << "PDN at keyframe " << current << ": U " << uncertainty
+          << (choice ? " -> target " + std::to_string(choice->target) : std::string(" -> no target"));
+  if (!choice) return Status::Ok();
+  const Eigen::Vector3d here = slam_.Estimate(current).translation;
+  StartRevisit({choice->position, here}, 2.0 * (choice->position - here).norm());
+  return Status::Ok();
+}
+
+Status SurveySimulator::Impl::PlanProposed(NodeId current) {
+  // The look-ahead: the policy's next `lookahead` metres as poses at most max_edge apart and at
+  // its corners, so that the chain follows the policy (a chain edge is straight).
+  std::vector<Pose3> lookahead;
+  const double s_end = std::min(policy_s_ + scenario_.lookahead, policy_.length());
+  Eigen::Vector3d previous = policy_.PointAt(policy_s_);
+  for (const Eigen::Vector3d& corner : policy_.PathBetween(policy_s_, s_end)) {
+    const double leg = (corner - previous).norm();
+    const int pieces = static_cast<int>(std::ceil(leg / scenario_.max_edge - 1e-9));
+    for (int k = 1; k <= pieces; ++k) {
+      const Eigen::Vector3d point = previous + (corner - previous) * (static_cast<double>(k) / pieces);
+      if (!lookahead.empty() && (point - lookahead.back().translation).norm() < 0.05) continue;
+      lookahead.emplace_back(point, world_.NominalRotation());
+    }
+    previous = corner;
+  }
+  if (lookahead.empty()) return Status::Ok();
+  OASIS_ASSIGN_OR_RETURN(std::shared_ptr<const InformationSnapshot> snapshot, slam_.Snapshot());
+  host_.Dispatch(snapshot);
+  const PluginState state = host_.states().front();
+  if (!state.enabled) return InternalError("the active SLAM plugin was disabled: " + state.failure);
+  const StatusOr<PlanResult> plan = plugin_->Plan(current, lookahead);
+  if (!plan.ok()) return plan.status().WithContext("planning event at keyframe " + std::to_string(current));
+
+  PlanningEventRecord event;
+  event.keyframe = current;
+  event.path_length = path_length_;
+  event.candidates_propagated = plan->stats.candidates_propagated;
+  event.candidates_processed = plan->stats.candidates_processed;
+  event.iterations = plan->stats.iterations;
+  event.total_seconds = plan->stats.total_seconds;
+  event.seconds_to_best = plan->stats.seconds_to_best;
+  event.action = ToString(plan->action);
+  event.predicted_uncertainty = plan->predicted_uncertainty;
+  event.predicted_length = plan->predicted_length;
+  event.actual_uncertainty = std::nan("");
+  event.actual_length = std::nan("");
+  result_.planning_events.push_back(event);
+  pending_.push_back({static_cast<int>(result_.planning_events.size()) - 1, s_end, path_length_});
+  if (plan->action == PlanAction::kRevisit) {
+    std::vector<Eigen::Vector3d> waypoints;
+    for (const Pose3& pose : plan->revisit_path) waypoints.push_back(pose.translation);
+    StartRevisit(std::move(waypoints), plan->revisit_distance);
+  }
+  return Status::Ok();
+}
+
+void SurveySimulator::Impl::ResolvePendingEvents() {
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (policy_s_ + 1e-9 < it->policy_end) {
+      ++it;
+      continue;
+    }
+    PlanningEventRecord& event = result_.planning_events[it->index];
+    event.actual_uncertainty = result_.keyframes.back().uncertainty;
+    event.actual_length = path_length_ - it->path_at_event;
+    it = pending_.erase(it);
+  }
+}
+
+Status SurveySimulator::Impl::FitFinalSaliency() {
+  OASIS_ASSIGN_OR_RETURN(std::shared_ptr<const InformationSnapshot> snapshot, slam_.Snapshot());
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<double> saliency;
+  for (int i = 0; i < snapshot->num_nodes(); ++i) {
+    positions.push_back(snapshot->position(i));
+    saliency.push_back(snapshot->metadata(i).local_saliency);
+  }
+  SaliencyGpOptions options;
+  options.keyframe_spacing = scenario_.keyframe_spacing;
+  options.trackline_spacing = scenario_.trackline_spacing;
+  options.survey_plane =
+      scenario_.kind == SurveyKind::kSeafloor ? SurveyPlane::kHorizontal : SurveyPlane::kVertical;
+  if (positions.size() >= 2) {
+    OASIS_ASSIGN_OR_RETURN(options, FitSaliencyGpHyperparameters(options, positions, saliency, {}));
+  }
+  OASIS_ASSIGN_OR_RETURN(SaliencyGp gp, SaliencyGp::Create(options));
+  OASIS_RETURN_IF_ERROR(gp.Train(positions, saliency));
+  final_saliency_ = std::make_shared<SaliencyGp>(std::move(gp));
+  return Status::Ok();
+}
+
+StatusOr<SurveyResult> SurveySimulator::Impl::Run(const ProgressCallback& progress) {
+  if (!true_poses_.empty()) return FailedPreconditionError("SurveySimulator::Run may be called once");
+  const auto wall_start = std::chrono::steady_clock::now();
+  result_.scenario = scenario_.name;
+  result_.strategy = strategy_;
+  result_.seed = seed_;
+  result_.threshold = scenario_.threshold;
+  if (strategy_ == Strategy::kProposed) OASIS_RETURN_IF_ERROR(SetUpPlugin());
+
+  OASIS_ASSIGN_OR_RETURN(const bool started, StepTo(T_true_.translation, Mode::kExplore));
+  (void)started;
+  while (true) {
+    if (!route_.empty()) {
+      OASIS_ASSIGN_OR_RETURN(const bool stepped, StepTo(NextRoutePoint(), Mode::kRevisit));
+      (void)stepped;
+    } else {
+      at_trackline_end_ = next_trackline_end_ < policy_.num_tracklines() &&
+                          policy_s_ >= policy_.TracklineEnd(next_trackline_end_) - 1e-9;
+      if (at_trackline_end_) ++next_trackline_end_;
+      if (policy_s_ >= policy_.length() - 1e-9) break;
+      OASIS_RETURN_IF_ERROR(Decide());
+      if (!route_.empty()) continue;
+      // The next keyframe: Δd along the policy, stopping at the next trackline end.
+      double s_next = policy_s_ + scenario_.keyframe_spacing;
+      if (next_trackline_end_ < policy_.num_tracklines()) {
+        s_next = std::min(s_next, policy_.TracklineEnd(next_trackline_end_));
+      }
+      s_next = std::min(s_next, policy_.length());
+      OASIS_ASSIGN_OR_RETURN(const bool stepped, StepTo(policy_.PointAt(s_next), Mode::kExplore));
+      (void)stepped;
+      exploration_since_event_ += s_next - policy_s_;
+      policy_s_ = s_next;
+      ResolvePendingEvents();
+    }
+    if (progress) progress(policy_s_ / policy_.length(), static_cast<int>(result_.keyframes.size()));
+  }
+  OASIS_RETURN_IF_ERROR(slam_.Optimize());
+  for (KeyframeRecord& record : result_.keyframes) record.final_estimate = slam_.Estimate(record.id).translation;
+  OASIS_RETURN_IF_ERROR(FitFinalSaliency());
+  if (plugin_ != nullptr) OASIS_RETURN_IF_ERROR(host_.StopAll());
+  result_.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result_;
+}
+
+StatusOr<std::unique_ptr<SurveySimulator>> SurveySimulator::Create(const Scenario& scenario,
+                                                                   Strategy strategy, unsigned seed) {
+  OASIS_RETURN_IF_ERROR(scenario.Validate());
+  return std::unique_ptr<SurveySimulator>(
+      new SurveySimulator(std::make_unique<Impl>(scenario, strategy, seed)));
+}
+
+SurveySimulator::SurveySimulator(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+SurveySimulator::~SurveySimulator() = default;
+
+StatusOr<SurveyResult> SurveySimulator::Run(const ProgressCallback& progress) { return impl_->Run(progress); }
+const World& SurveySimulator::world() const { return impl_->world(); }
+std::shared_ptr<const SaliencyGp> SurveySimulator::final_saliency() const {
+  return impl_->final_saliency();
+}
+
+}  // namespace oasis::survey

@@ -1,0 +1,69 @@
+// The oasis_survey and oasis_compare programs: refused inputs (exit 1, the key, line or value
+// named) and a short comparison end to end (compare.json with every strategy's medians).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "testing/program.h"
+
+namespace oasis {
+namespace {
+
+using testing::ProgramRun;
+
+std::string WriteScenario(const std::string& name, const std::string& contents) {
+  return testing::WriteScratchFile("oasis_survey_test_", name, contents);
+}
+
+TEST(OasisSurveyTest, RefusesABadScenarioFileNamingTheLineAndKey) {
+  const std::string file = WriteScenario("bad.scenario", "base = basin-band\ntrackline_spacing = wide\n");
+  const ProgramRun run = testing::RunProgram("oasis_survey", "--scenario_file=" + file);
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("line 2"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("trackline_spacing"), std::string::npos) << run.output;
+}
+
+TEST(OasisSurveyTest, RefusesAnInvalidValueNamingTheField) {
+  const std::string file = WriteScenario("invalid.scenario", "base = basin-band\nfootprint = -2\n");
+  const ProgramRun run = testing::RunProgram("oasis_survey", "--scenario_file=" + file);
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("footprint"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("-2"), std::string::npos) << run.output;
+}
+
+TEST(OasisSurveyTest, RefusesUnknownScenarioAndStrategy) {
+  ProgramRun run = testing::RunProgram("oasis_survey", "--scenario=atlantis");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("atlantis"), std::string::npos) << run.output;
+  run = testing::RunProgram("oasis_survey", "--strategy=random-walk");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("random-walk"), std::string::npos) << run.output;
+  run = testing::RunProgram("oasis_compare", "--seeds=1,x");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("'x'"), std::string::npos) << run.output;
+}
+
+TEST(OasisSurveyTest, CompareWritesEveryStrategysMedians) {
+  const std::string file = WriteScenario(
+      "tiny.scenario",
+      "base = basin-band\nname = tiny\nlength_u = 4\nlength_v = 1.2\niterations = 3\nbudget_ms = 0\n"
+      "threshold = 2e-5\n");
+  const std::string out = testing::ScratchFile("oasis_survey_test_", "compare");
+  std::filesystem::remove_all(out);
+  const ProgramRun run =
+      testing::RunProgram("oasis_compare", "--scenario_file=" + file + " --seeds=1,2 --jobs=2 --out=" + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string json = testing::ReadFile(out + "/compare.json");
+  for (const char* strategy : {"\"open-loop\"", "\"det\"", "\"pdn\"", "\"proposed\""}) {
+    EXPECT_NE(json.find(strategy), std::string::npos) << strategy;
+  }
+  EXPECT_NE(json.find("\"median\""), std::string::npos);
+  EXPECT_NE(json.find("\"runs\""), std::string::npos);
+  EXPECT_TRUE(testing::FileExists(out + "/uncertainty_comparison.png"));
+  EXPECT_TRUE(testing::FileExists(out + "/proposed-seed2/summary.json"));
+  EXPECT_NE(run.output.find("proposed"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace oasis

@@ -1,0 +1,419 @@
+#include "oasis/survey/scenario_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "oasis/survey/scenario.h"
+#include "testing/program.h"
+
+namespace oasis::survey {
+namespace {
+
+StatusOr<Scenario> Parse(const std::string& text, const std::string& source = "test.scenario") {
+  std::istringstream in(text);
+  return ParseScenario(in, source);
+}
+
+// Every field of Scenario, compared exactly.
+void ExpectSameScenario(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.kind, b.kind);
+  EXPECT_EQ(a.length_u, b.length_u);
+  EXPECT_EQ(a.length_v, b.length_v);
+  EXPECT_EQ(a.trackline_spacing, b.trackline_spacing);
+  EXPECT_EQ(a.keyframe_spacing, b.keyframe_spacing);
+  EXPECT_EQ(a.depth, b.depth);
+  EXPECT_EQ(a.standoff, b.standoff);
+  EXPECT_EQ(a.speed, b.speed);
+  EXPECT_EQ(a.background_saliency, b.background_saliency);
+  ASSERT_EQ(a.patches.size(), b.patches.size());
+  for (size_t i = 0; i < a.patches.size(); ++i) {
+    SCOPED_TRACE("patch " + std::to_string(i));
+    EXPECT_EQ(a.patches[i].u_min, b.patches[i].u_min);
+    EXPECT_EQ(a.patches[i].v_min, b.patches[i].v_min);
+    EXPECT_EQ(a.patches[i].u_max, b.patches[i].u_max);
+    EXPECT_EQ(a.patches[i].v_max, b.patches[i].v_max);
+    EXPECT_EQ(a.patches[i].saliency, b.patches[i].saliency);
+  }
+  EXPECT_EQ(a.saliency_noise, b.saliency_noise);
+  EXPECT_EQ(a.footprint, b.footprint);
+  EXPECT_EQ(a.registration_max, b.registration_max);
+  EXPECT_EQ(a.registration_midpoint, b.registration_midpoint);
+  EXPECT_EQ(a.registration_steepness, b.registration_steepness);
+  EXPECT_EQ(a.links_per_keyframe, b.links_per_keyframe);
+  EXPECT_EQ(a.odometry_sigma, b.odometry_sigma);
+  EXPECT_EQ(a.depth_sigma, b.depth_sigma);
+  EXPECT_EQ(a.attitude_sigma, b.attitude_sigma);
+  EXPECT_EQ(a.registration_sigma, b.registration_sigma);
+  EXPECT_EQ(a.threshold, b.threshold);
+  EXPECT_EQ(a.plan_every, b.plan_every);
+  EXPECT_EQ(a.lookahead, b.lookahead);
+  EXPECT_EQ(a.det_every, b.det_every);
+  EXPECT_EQ(a.alpha, b.alpha);
+  EXPECT_EQ(a.d_upper, b.d_upper);
+  EXPECT_EQ(a.beta, b.beta);
+  EXPECT_EQ(a.max_edge, b.max_edge);
+  EXPECT_EQ(a.near_radius, b.near_radius);
+  EXPECT_EQ(a.min_link_probability, b.min_link_probability);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.budget_ms, b.budget_ms);
+  EXPECT_EQ(a.gp_refit_every, b.gp_refit_every);
+}
+
+// Every field different from its default.
+const char kFullFile[] =
+    "# every key\n"
+    "name = full\n"
+    "kind = hull\n"
+    "length_u = 21.5\n"
+    "length_v = 7\n"
+    "trackline_spacing = 1.25\n"
+    "keyframe_spacing = 0.4\n"
+    "depth = 2.5\n"
+    "standoff = 1.75\n"
+    "speed = 0.3\n"
+    "background_saliency = 0.05\n"
+    "patch = 1, -0.5, 4, 2, 0.85\n"
+    "patch = 9, 3, 12, 4.5, 0.7\n"
+    "saliency_noise = 0.02\n"
+    "footprint = 2.25\n"
+    "registration_max = 0.95\n"
+    "registration_midpoint = 0.45\n"
+    "registration_steepness = 10\n"
+    "links_per_keyframe = 3\n"
+    "odometry_sigma = 0.03, 0.04, 0.006, 0.002, 0.003, 0.005\n"
+    "depth_sigma = 0.02\n"
+    "attitude_sigma = 0.003\n"
+    "registration_sigma = 0.02, 0.03, 0.004\n"
+    "threshold = 0.02\n"
+    "plan_every = 6\n"
+    "lookahead = 5\n"
+    "det_every = 3\n"
+    "alpha = 0.8\n"
+    "d_upper = 50\n"
+    "beta = 25\n"
+    "max_edge = 2.5\n"
+    "near_radius = 3.5\n"
+    "min_link_probability = 0.2\n"
+    "iterations = 300\n"
+    "budget_ms = 0\n"
+    "gp_refit_every = 7\n";
+
+Scenario FullScenario() {
+  Scenario s;
+  s.name = "full";
+  s.kind = SurveyKind::kHull;
+  s.length_u = 21.5;
+  s.length_v = 7;
+  s.trackline_spacing = 1.25;
+  s.keyframe_spacing = 0.4;
+  s.depth = 2.5;
+  s.standoff = 1.75;
+  s.speed = 0.3;
+  s.background_saliency = 0.05;
+  s.patches = {{1, -0.5, 4, 2, 0.85}, {9, 3, 12, 4.5, 0.7}};
+  s.saliency_noise = 0.02;
+  s.footprint = 2.25;
+  s.registration_max = 0.95;
+  s.registration_midpoint = 0.45;
+  s.registration_steepness = 10;
+  s.links_per_keyframe = 3;
+  s.odometry_sigma = {0.03, 0.04, 0.006, 0.002, 0.003, 0.005};
+  s.depth_sigma = 0.02;
+  s.attitude_sigma = 0.003;
+  s.registration_sigma = {0.02, 0.03, 0.004};
+  s.threshold = 0.02;
+  s.plan_every = 6;
+  s.lookahead = 5;
+  s.det_every = 3;
+  s.alpha = 0.8;
+  s.d_upper = 50;
+  s.beta = 25;
+  s.max_edge = 2.5;
+  s.near_radius = 3.5;
+  s.min_link_probability = 0.2;
+  s.iterations = 300;
+  s.budget_ms = 0;
+  s.gp_refit_every = 7;
+  return s;
+}
+
+TEST(ScenarioFile, FullFileSetsEveryField) {
+  const StatusOr<Scenario> parsed = Parse(kFullFile);
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  ExpectSameScenario(*parsed, FullScenario());
+}
+
+TEST(ScenarioFile, EmptyFileIsTheDefaultScenario) {
+  const StatusOr<Scenario> parsed = Parse("# nothing\n\n");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  ExpectSameScenario(*parsed, Scenario());
+}
+
+TEST(ScenarioFile, CommentsWhitespaceAndCrlf) {
+  const StatusOr<Scenario> parsed = Parse(
+      "\xEF\xBB\xBF# header\r\n"
+      "\r\n"
+      "   # indented comment\r\n"
+      "\tname\t=  spaced name  \r\n"
+      "length_u=12# no spaces\r\n"
+      "  odometry_sigma =0.1 ,0.2,  0.3,0.4 , 0.5,0.6   # trailing\r\n"
+      "beta = +30\r\n"
+      "patch = 0,0,1,1,1");  // no final line end
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  EXPECT_EQ(parsed->name, "spaced name");
+  EXPECT_EQ(parsed->length_u, 12.0);
+  EXPECT_EQ(parsed->odometry_sigma, (std::array<double, 6>{0.1, 0.2, 0.3, 0.4, 0.5, 0.6}));
+  EXPECT_EQ(parsed->beta, 30);
+  ASSERT_EQ(parsed->patches.size(), 1u);
+  EXPECT_EQ(parsed->patches[0].saliency, 1.0);
+}
+
+TEST(ScenarioFile, BaseAndOverrides) {
+  const StatusOr<Scenario> parsed = Parse(
+      "# starts from a built-in\n"
+      "base = hull-patches\n"
+      "name = my-hull\n"
+      "d_upper = 80\n"
+      "iterations = 50\n");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  Scenario expected = BuiltinScenario("hull-patches").value();
+  expected.name = "my-hull";
+  expected.d_upper = 80;
+  expected.iterations = 50;
+  ExpectSameScenario(*parsed, expected);
+}
+
+TEST(ScenarioFile, BaseKeepsTheBuiltinName) {
+  const StatusOr<Scenario> parsed = Parse("base = hull-large\nalpha = 0.5\n");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  EXPECT_EQ(parsed->name, "hull-large");
+  EXPECT_EQ(parsed->kind, SurveyKind::kHull);
+  EXPECT_EQ(parsed->alpha, 0.5);
+  EXPECT_EQ(parsed->patches.size(), BuiltinScenario("hull-large")->patches.size());
+}
+
+TEST(ScenarioFile, FirstPatchReplacesTheBaseAndLaterOnesAppend) {
+  const StatusOr<Scenario> parsed = Parse(
+      "base = hull-large\n"
+      "patch = 1, 2, 3, 4, 0.5\n"
+      "alpha = 0.5\n"
+      "patch = 5, 6, 7, 8, 0.25\n"
+      "patch = 0, 0, 1, 1, 1\n");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  ASSERT_EQ(parsed->patches.size(), 3u);
+  EXPECT_EQ(parsed->patches[0].u_min, 1.0);
+  EXPECT_EQ(parsed->patches[0].v_min, 2.0);
+  EXPECT_EQ(parsed->patches[0].u_max, 3.0);
+  EXPECT_EQ(parsed->patches[0].v_max, 4.0);
+  EXPECT_EQ(parsed->patches[0].saliency, 0.5);
+  EXPECT_EQ(parsed->patches[1].u_min, 5.0);
+  EXPECT_EQ(parsed->patches[1].saliency, 0.25);
+  EXPECT_EQ(parsed->patches[2].saliency, 1.0);
+}
+
+TEST(ScenarioFile, WithoutPatchLinesTheBasePatchesStay) {
+  const StatusOr<Scenario> parsed = Parse("base = basin-alternating\n");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  ExpectSameScenario(*parsed, BuiltinScenario("basin-alternating").value());
+}
+
+TEST(ScenarioFile, PatchesNoneClearsThem) {
+  const StatusOr<Scenario> parsed = Parse("base = basin-band\npatches = none\n");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  EXPECT_TRUE(parsed->patches.empty());
+}
+
+TEST(ScenarioFile, FormatRoundTripsEveryBuiltinExactly) {
+  for (const std::string& name : BuiltinScenarioNames()) {
+    SCOPED_TRACE(name);
+    const Scenario builtin = BuiltinScenario(name).value();
+    const std::string text = FormatScenario(builtin);
+    const StatusOr<Scenario> parsed = Parse(text, name + ".scenario");
+    ASSERT_TRUE(parsed.ok()) << parsed.status().ToString() << "\n" << text;
+    ExpectSameScenario(*parsed, builtin);
+  }
+}
+
+TEST(ScenarioFile, FormatRoundTripsEveryFieldAndAwkwardNumbers) {
+  ExpectSameScenario(Parse(FormatScenario(FullScenario())).value(), FullScenario());
+
+  Scenario s = FullScenario();
+  s.length_u = 0.1 + 0.2;
+  s.length_v = 1.0 / 3.0;
+  s.trackline_spacing = 1e-300;
+  s.depth = 0.0;
+  s.threshold = 4.9406564584124654e-324;  // the smallest subnormal
+  s.d_upper = 1.7976931348623157e308;
+  s.odometry_sigma = {std::nextafter(1.0, 2.0), 2.0 / 3.0, 1e-17, 123456789.123456789, 5e-5, 0.7};
+  s.patches = {{-1.0 / 7.0, -0.0, 1e9, 2.5, 0.1 + 0.7}};
+  const std::string text = FormatScenario(s);
+  const StatusOr<Scenario> parsed = Parse(text);
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString() << "\n" << text;
+  ExpectSameScenario(*parsed, s);
+}
+
+TEST(ScenarioFile, FormatWritesPatchesNoneForNoPatches) {
+  Scenario s;
+  s.name = "bare";
+  const std::string text = FormatScenario(s);
+  EXPECT_NE(text.find("patches = none"), std::string::npos) << text;
+  // Read over a base with patches it still gives none.
+  const StatusOr<Scenario> parsed = Parse("base = basin-band\n" + text);
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  ExpectSameScenario(*parsed, s);
+}
+
+struct Refusal {
+  const char* what;
+  std::string text;
+  int line;
+  std::vector<std::string> fragments;  // each must be in the message
+};
+
+TEST(ScenarioFile, RefusesMalformedLines) {
+  const std::vector<Refusal> refusals = {
+      {"unknown key", "name = x\nlenght_u = 3\n", 2, {"unknown key", "lenght_u"}},
+      {"case matters", "Length_U = 3\n", 1, {"unknown key", "Length_U"}},
+      {"missing '='", "# c\nlength_u 10\n", 2, {"length_u 10", "no '='"}},
+      {"empty key", "= 3\n", 1, {"no key", "= 3"}},
+      {"empty value", "\n\nlength_u =   # nothing\n", 3, {"length_u", "empty"}},
+      {"trailing junk", "length_u = 1.5x\n", 1, {"length_u", "'1.5x'", "not a number"}},
+      {"two numbers", "length_u = 1 2\n", 1, {"length_u", "'1 2'", "not a number"}},
+      {"nan", "speed = nan\n", 1, {"speed", "'nan'", "finite"}},
+      {"inf", "speed = -inf\n", 1, {"speed", "'-inf'", "finite"}},
+      {"overflow", "speed = 1e999\n", 1, {"speed", "'1e999'", "out of the range"}},
+      {"hex", "speed = 0x10\n", 1, {"speed", "'0x10'", "not a number"}},
+      {"fractional int", "beta = 2.5\n", 1, {"beta", "'2.5'", "not an integer"}},
+      {"int overflow", "iterations = 99999999999\n", 1, {"iterations", "'99999999999'", "out of the range"}},
+      {"text int", "det_every = two\n", 1, {"det_every", "'two'", "not an integer"}},
+      {"bad kind", "kind = ocean\n", 1, {"kind", "'ocean'", "seafloor or hull"}},
+      {"odometry count", "odometry_sigma = 1, 2, 3\n", 1, {"odometry_sigma", "'1, 2, 3'", "3 items", "expected 6"}},
+      {"registration count", "registration_sigma = 1, 2, 3, 4\n", 1,
+       {"registration_sigma", "4 items", "expected 3"}},
+      {"trailing comma", "registration_sigma = 1, 2,\n", 1, {"registration_sigma", "empty item 3"}},
+      {"bad item", "odometry_sigma = 1, 2, x, 4, 5, 6\n", 1, {"odometry_sigma", "item 3 'x'", "not a number"}},
+      {"patch count", "patch = 1, 2, 3, 4\n", 1, {"patch", "'1, 2, 3, 4'", "expected 5"}},
+      {"patch item", "patch = 1, 2, 3, 4, high\n", 1, {"patch", "item 5 'high'"}},
+      {"twice", "length_u = 1\n\nlength_u = 2\n", 3, {"length_u", "lines 1 and 3"}},
+      {"name twice", "name = a\nname = b\n", 2, {"name", "lines 1 and 2"}},
+      {"base twice", "base = basin-band\nbase = hull-large\n", 2, {"base", "lines 1 and 2"}},
+      {"base not first", "# c\nname = x\nbase = basin-band\n", 3, {"base", "first key", "line 2", "'name'"}},
+      {"unknown base", "base = nope\n", 1, {"base", "'nope'", "basin-band", "hull-large"}},
+      {"patches not none", "patches = 0\n", 1, {"patches", "'0'", "none"}},
+      {"patches twice", "patches = none\npatches = none\n", 2, {"patches", "lines 1 and 2"}},
+      {"patch after none", "patches = none\npatch = 0, 0, 1, 1, 1\n", 2, {"patch", "line 1"}},
+      {"none after patch", "patch = 0, 0, 1, 1, 1\npatches = none\n", 2, {"patches", "line 1"}},
+  };
+  for (const Refusal& refusal : refusals) {
+    SCOPED_TRACE(refusal.what);
+    const StatusOr<Scenario> parsed = Parse(refusal.text, "bad.scenario");
+    ASSERT_FALSE(parsed.ok());
+    EXPECT_EQ(parsed.status().code(), StatusCode::kInvalidArgument) << parsed.status().ToString();
+    const std::string& message = parsed.status().message();
+    EXPECT_EQ(message.rfind("bad.scenario: line " + std::to_string(refusal.line) + ": ", 0), 0u) << message;
+    for (const std::string& fragment : refusal.fragments) {
+      EXPECT_NE(message.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << message;
+    }
+  }
+}
+
+TEST(ScenarioFile, ValidateErrorsComeThrough) {
+  StatusOr<Scenario> parsed = Parse("name = narrow\ntrackline_spacing = -1\n", "bad.scenario");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_EQ(parsed.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(parsed.status().message(),
+            "bad.scenario: scenario 'narrow': field 'trackline_spacing' must be > 0, got -1");
+
+  parsed = Parse("base = basin-band\npatch = 3, 0, 1, 1, 0.5\n", "bad.scenario");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_EQ(parsed.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(parsed.status().message().rfind("bad.scenario: ", 0), 0u) << parsed.status().message();
+  EXPECT_NE(parsed.status().message().find("patch 1"), std::string::npos) << parsed.status().message();
+
+  parsed = Parse("max_edge = 4\n", "bad.scenario");  // near_radius 3 < max_edge
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.status().message().find("near_radius"), std::string::npos) << parsed.status().message();
+
+  parsed = Parse("registration_sigma = 0.1, 0, 0.1\n", "bad.scenario");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.status().message().find("registration_sigma"), std::string::npos)
+      << parsed.status().message();
+}
+
+TEST(ScenarioFile, ReadsAFile) {
+  const std::string path = testing::WriteScratchFile("scenario_file_test_", "full.scenario", kFullFile);
+  const StatusOr<Scenario> read = ReadScenarioFile(path);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  ExpectSameScenario(*read, FullScenario());
+}
+
+TEST(ScenarioFile, FileErrorsStartWithThePath) {
+  const std::string path =
+      testing::WriteScratchFile("scenario_file_test_", "bad.scenario", "name = x\nlength_u = long\n");
+  const StatusOr<Scenario> read = ReadScenarioFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(read.status().message().rfind(path + ": line 2: ", 0), 0u) << read.status().message();
+
+  const std::string invalid =
+      testing::WriteScratchFile("scenario_file_test_", "invalid.scenario", "speed = 0\n");
+  const StatusOr<Scenario> read_invalid = ReadScenarioFile(invalid);
+  ASSERT_FALSE(read_invalid.ok());
+  EXPECT_EQ(read_invalid.status().message().rfind(invalid + ": scenario 'custom': field 'speed'", 0), 0u)
+      << read_invalid.status().message();
+}
+
+TEST(ScenarioFile, MissingFileIsNotFound) {
+  const std::string path = testing::ScratchFile("scenario_file_test_", "missing.scenario");
+  const StatusOr<Scenario> read = ReadScenarioFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.status().code(), StatusCode::kNotFound);
+  EXPECT_NE(read.status().message().find(path), std::string::npos) << read.status().message();
+
+  const StatusOr<Scenario> directory = ReadScenarioFile(OASIS_BINARY_DIR);
+  ASSERT_FALSE(directory.ok());
+  EXPECT_EQ(directory.status().code(), StatusCode::kNotFound);
+}
+
+TEST(ScenarioFile, TheExampleFileParses) {
+  const std::string path = std::string(OASIS_SOURCE_DIR) + "/examples/survey/scenarios/example.scenario";
+  const StatusOr<Scenario> read = ReadScenarioFile(path);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  EXPECT_EQ(read->name, "example-basin");
+  EXPECT_EQ(read->kind, SurveyKind::kSeafloor);
+  EXPECT_EQ(read->length_u, 12.0);
+  EXPECT_EQ(read->patches.size(), 2u);
+  EXPECT_EQ(read->trackline_spacing, BuiltinScenario("basin-band")->trackline_spacing);
+  // And it survives a round trip.
+  ExpectSameScenario(Parse(FormatScenario(*read)).value(), *read);
+}
+
+TEST(Scenario, EveryBuiltinIsValid) {
+  for (const std::string& name : BuiltinScenarioNames()) {
+    SCOPED_TRACE(name);
+    const StatusOr<Scenario> builtin = BuiltinScenario(name);
+    ASSERT_TRUE(builtin.ok()) << builtin.status().ToString();
+    EXPECT_EQ(builtin->name, name);
+    EXPECT_TRUE(builtin->Validate().ok()) << builtin->Validate().ToString();
+    EXPECT_FALSE(builtin->TracklineOffsets().empty());
+  }
+  EXPECT_TRUE(Scenario().Validate().ok()) << Scenario().Validate().ToString();
+}
+
+TEST(Scenario, UnknownBuiltinIsNotFoundListingTheNames) {
+  const StatusOr<Scenario> unknown = BuiltinScenario("nope");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.status().code(), StatusCode::kNotFound);
+  EXPECT_NE(unknown.status().message().find("nope"), std::string::npos);
+  for (const std::string& name : BuiltinScenarioNames()) {
+    EXPECT_NE(unknown.status().message().find(name), std::string::npos) << unknown.status().message();
+  }
+}
+
+}  // namespace
+}  // namespace oasis::survey

@@ -1,0 +1,174 @@
+// The survey simulator end to end on small scenarios: determinism by seed, each strategy's
+// decision rule (open-loop never revisits, DET on its schedule, PDN only above the threshold, the
+// proposed planner at its planning events) and the files a run writes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "oasis/survey/nominal_policy.h"
+#include "oasis/survey/survey_output.h"
+#include "oasis/survey/survey_pictures.h"
+#include "oasis/survey/survey_simulator.h"
+#include "testing/numeric_jacobian.h"
+#include "testing/program.h"
+
+namespace oasis::survey {
+namespace {
+
+using testing::ValueOrDie;
+
+// 6 m × 1.8 m, four tracklines, salient along the first; an iteration budget only, so the
+// proposed planner is deterministic.
+Scenario SmallScenario() {
+  Scenario s = ValueOrDie(BuiltinScenario("basin-band"));
+  s.name = "small";
+  s.length_u = 6.0;
+  s.length_v = 1.8;
+  s.patches = {{-1.0, -1.0, 7.0, 0.3, 0.85}};
+  s.threshold = 2e-5;
+  s.iterations = 5;
+  s.budget_ms = 0.0;
+  s.plan_every = 3.0;
+  return s;
+}
+
+SurveyResult Simulate(const Scenario& scenario, Strategy strategy, unsigned seed) {
+  auto simulator = ValueOrDie(SurveySimulator::Create(scenario, strategy, seed));
+  return ValueOrDie(simulator->Run());
+}
+
+TEST(SurveySimulatorTest, SameSeedSameSurveyOtherSeedOtherNoise) {
+  const Scenario scenario = SmallScenario();
+  const SurveyResult a = Simulate(scenario, Strategy::kProposed, 7);
+  const SurveyResult b = Simulate(scenario, Strategy::kProposed, 7);
+  const SurveyResult c = Simulate(scenario, Strategy::kProposed, 8);
+  ASSERT_EQ(a.keyframes.size(), b.keyframes.size());
+  ASSERT_FALSE(a.planning_events.empty());
+  for (size_t i = 0; i < a.keyframes.size(); ++i) {
+    EXPECT_EQ(a.keyframes[i].true_position, b.keyframes[i].true_position) << "keyframe " << i;
+    EXPECT_EQ(a.keyframes[i].uncertainty, b.keyframes[i].uncertainty) << "keyframe " << i;
+  }
+  ASSERT_EQ(a.planning_events.size(), b.planning_events.size());
+  for (size_t i = 0; i < a.planning_events.size(); ++i) {
+    EXPECT_EQ(a.planning_events[i].action, b.planning_events[i].action);
+    EXPECT_EQ(a.planning_events[i].predicted_uncertainty, b.planning_events[i].predicted_uncertainty);
+  }
+  EXPECT_NE(a.keyframes.back().true_position, c.keyframes.back().true_position);
+}
+
+TEST(SurveySimulatorTest, OpenLoopFollowsThePolicyOnly) {
+  const Scenario scenario = SmallScenario();
+  const SurveyResult result = Simulate(scenario, Strategy::kOpenLoop, 1);
+  EXPECT_TRUE(result.revisits.empty());
+  EXPECT_TRUE(result.planning_events.empty());
+  for (const KeyframeRecord& k : result.keyframes) EXPECT_EQ(k.mode, Mode::kExplore);
+  // The policy's length, up to the steps back onto it after loop closures move the estimate.
+  const NominalPolicy policy{World(scenario)};
+  EXPECT_NEAR(result.Summarize().path_length_m, policy.length(), 0.02 * policy.length());
+  // Uncertainty grows without revisits once the salient first trackline is left behind.
+  EXPECT_GT(result.keyframes.back().uncertainty, result.keyframes[12].uncertainty);
+}
+
+TEST(SurveySimulatorTest, DeterministicRevisitsRetraceEveryOtherTrackline) {
+  Scenario scenario = SmallScenario();
+  scenario.det_every = 2;
+  const SurveyResult result = Simulate(scenario, Strategy::kDeterministic, 1);
+  // Four tracklines: after the 2nd (the 4th is the survey's end, where nothing is left to do).
+  ASSERT_EQ(result.revisits.size(), 1u);
+  EXPECT_NEAR(result.revisits[0].planned_length, 2.0 * scenario.length_u, 1e-9);
+  const KeyframeRecord& start = result.keyframes[result.revisits[0].start_keyframe];
+  EXPECT_NEAR(start.path_length, 2.0 * scenario.length_u + scenario.trackline_spacing, 0.3);
+  double revisited = 0.0;
+  for (size_t i = 1; i < result.keyframes.size(); ++i) {
+    if (result.keyframes[i].mode == Mode::kRevisit) {
+      revisited += result.keyframes[i].path_length - result.keyframes[i - 1].path_length;
+    }
+  }
+  EXPECT_NEAR(revisited, 2.0 * scenario.length_u, 0.1);
+  scenario.det_every = 1;
+  EXPECT_EQ(Simulate(scenario, Strategy::kDeterministic, 1).revisits.size(), 3u);
+}
+
+TEST(SurveySimulatorTest, PdnRevisitsOnlyAboveTheThreshold) {
+  Scenario scenario = SmallScenario();
+  const SurveyResult result = Simulate(scenario, Strategy::kPdn, 1);
+  ASSERT_FALSE(result.revisits.empty()) << "the threshold is low enough to be exceeded";
+  for (const RevisitRecord& revisit : result.revisits) {
+    EXPECT_GT(revisit.uncertainty_at_start, scenario.threshold);
+  }
+  scenario.threshold = 1.0;  // never exceeded
+  EXPECT_TRUE(Simulate(scenario, Strategy::kPdn, 1).revisits.empty());
+}
+
+TEST(SurveySimulatorTest, ProposedPlansAtTracklineEndsAndRecordsOutcomes) {
+  const Scenario scenario = SmallScenario();
+  const SurveyResult result = Simulate(scenario, Strategy::kProposed, 1);
+  // Events at the ends of the first three tracklines and every plan_every metres between.
+  ASSERT_GE(result.planning_events.size(), 3u);
+  int resolved = 0;
+  for (const PlanningEventRecord& event : result.planning_events) {
+    EXPECT_GT(event.candidates_propagated, 0);
+    EXPECT_GE(event.candidates_processed, 1);
+    EXPECT_EQ(event.iterations, scenario.iterations);
+    EXPECT_TRUE(event.action == "explore" || event.action == "revisit");
+    EXPECT_GT(event.predicted_uncertainty, 0.0);
+    if (std::isfinite(event.actual_uncertainty)) {
+      ++resolved;
+      EXPECT_GE(event.actual_length, 0.9 * scenario.lookahead);  // less where closures move the estimate
+    }
+  }
+  EXPECT_GE(resolved, static_cast<int>(result.planning_events.size()) - 2);
+}
+
+TEST(SurveySimulatorTest, WritesTheSummaryTablesAndPictures) {
+  const Scenario scenario = SmallScenario();
+  auto simulator = ValueOrDie(SurveySimulator::Create(scenario, Strategy::kProposed, 1));
+  const SurveyResult result = ValueOrDie(simulator->Run());
+  const std::string dir = testing::ScratchFile("survey_simulator_test_", "out");
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(WriteSurveyFiles(result, dir).ok());
+  ASSERT_TRUE(WriteSurveyPictures(result, simulator->world(), *simulator->final_saliency(), dir).ok());
+  for (const char* file : {"summary.json", "trajectory.csv", "uncertainty.csv", "trajectory_top.png",
+                           "trajectory_time.png", "uncertainty.png", "saliency.png"}) {
+    EXPECT_TRUE(testing::FileExists(dir + "/" + file)) << file;
+  }
+  const std::string summary = testing::ReadFile(dir + "/summary.json");
+  const SurveySummary expected = result.Summarize();
+  EXPECT_DOUBLE_EQ(testing::JsonNumber(summary, "path_length_m"), expected.path_length_m);
+  EXPECT_DOUBLE_EQ(testing::JsonNumber(summary, "exploration_max_uncertainty_fraction"),
+                   expected.exploration_max_uncertainty_fraction);
+  EXPECT_EQ(testing::JsonNumber(summary, "loop_closures"), expected.loop_closures);
+  for (const char* key : {"\"planning_events\"", "\"candidates_propagated\"", "\"seconds_to_best\"",
+                          "\"predicted_length_m\"", "\"actual_uncertainty\"", "\"revisits\"",
+                          "\"final_uncertainty_fraction\"", "\"exploration_mean_uncertainty_fraction\""}) {
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  }
+  const std::string trajectory = testing::ReadFile(dir + "/trajectory.csv");
+  EXPECT_EQ(static_cast<size_t>(std::count(trajectory.begin(), trajectory.end(), '\n')),
+            result.keyframes.size() + 1);
+}
+
+TEST(SurveySimulatorTest, RefusesAnInvalidScenario) {
+  Scenario scenario = SmallScenario();
+  scenario.keyframe_spacing = -0.5;
+  const auto simulator = SurveySimulator::Create(scenario, Strategy::kOpenLoop, 1);
+  ASSERT_FALSE(simulator.ok());
+  EXPECT_NE(simulator.status().message().find("keyframe_spacing"), std::string::npos);
+}
+
+TEST(SurveySimulatorTest, HullSurveyRunsInItsVerticalPlane) {
+  Scenario scenario = ValueOrDie(BuiltinScenario("hull-patches"));
+  scenario.length_u = 6.0;
+  scenario.length_v = 1.5;
+  scenario.iterations = 10;
+  scenario.budget_ms = 0.0;
+  const SurveyResult result = Simulate(scenario, Strategy::kProposed, 1);
+  ASSERT_FALSE(result.planning_events.empty());
+  for (const KeyframeRecord& k : result.keyframes) {
+    EXPECT_NEAR(k.true_position.y(), -scenario.standoff, 0.3) << "keyframe " << k.id;
+    EXPECT_LE(k.true_position.z(), -scenario.depth + 0.3);
+  }
+}
+
+}  // namespace
+}  // namespace oasis::survey
