@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/factor_information.h"
@@ -41,8 +42,13 @@ LinkProposer::LinkProposer(const PlanningProblem* problem, const CovarianceRecov
       max_links_(max_links),
       min_probability_(min_probability),
       current_marginal_(current_marginal),
+      latest_target_time_(std::numeric_limits<double>::infinity()),
       keyframes_(std::make_shared<SpatialIndex>(problem->region, Positions(*problem->snapshot),
-                                                problem->footprint_radius)) {}
+                                                problem->footprint_radius)) {
+  const StatusOr<int> current = problem->snapshot->IndexOf(problem->current_node);
+  const double now = current.ok() ? problem->snapshot->metadata(*current).time : std::nan("");
+  if (problem->min_link_age > 0.0 && std::isfinite(now)) latest_target_time_ = now - problem->min_link_age;
+}
 
 StatusOr<Matrix6d> LinkProposer::TargetMarginal(int target_index) const {
   auto cached = marginal_cache_.find(target_index);
@@ -59,6 +65,7 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
                          problem_->saliency->Predict(virtual_pose.translation));
   std::vector<ProposedLink> links;
   for (int target : keyframes_->WithinRadius(virtual_pose.translation, problem_->footprint_radius)) {
+    if (snapshot.metadata(target).time > latest_target_time_) continue;  // too recent (NaN passes)
     const double target_saliency = TargetSaliency(snapshot, target);
     OASIS_ASSIGN_OR_RETURN(const double probability,
                            problem_->link_model->LinkProbability(target_saliency, predicted.mean,

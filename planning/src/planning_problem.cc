@@ -56,6 +56,8 @@ Status PlanningProblem::Validate() const {
     message << "PlanningProblem.saliency and link_model must be set";
   } else if (!(footprint_radius > 0.0 && std::isfinite(footprint_radius))) {
     message << "PlanningProblem.footprint_radius must be positive, got " << footprint_radius;
+  } else if (!(min_link_age >= 0.0 && std::isfinite(min_link_age))) {
+    message << "PlanningProblem.min_link_age must be finite and >= 0, got " << min_link_age;
   } else if (!(odometry_step_length > 0.0 && std::isfinite(odometry_step_length))) {
     message << "PlanningProblem.odometry_step_length must be positive, got " << odometry_step_length;
   } else if (!IsPositiveDefinite(odometry_information)) {

@@ -31,6 +31,7 @@ const char* ToString(SurveyPlane survey_plane) {
   switch (survey_plane) {
     case SurveyPlane::kHorizontal: return "kHorizontal";
     case SurveyPlane::kVertical: return "kVertical";
+    case SurveyPlane::kVerticalLanes: return "kVerticalLanes";
   }
   return "unknown";
 }
@@ -67,7 +68,8 @@ Status SaliencyGpOptions::Validate() const {
     message << "survey_origin must be finite, got " << Format(survey_origin);
   } else if (!std::isfinite(survey_heading)) {
     message << "survey_heading must be finite, got " << survey_heading;
-  } else if (survey_plane != SurveyPlane::kHorizontal && survey_plane != SurveyPlane::kVertical) {
+  } else if (survey_plane != SurveyPlane::kHorizontal && survey_plane != SurveyPlane::kVertical &&
+             survey_plane != SurveyPlane::kVerticalLanes) {
     message << "survey_plane is not a SurveyPlane, got " << static_cast<int>(survey_plane);
   } else if (prior_mean != PriorMean::kConstant && prior_mean != PriorMean::kTrainingMean) {
     message << "prior_mean is not a PriorMean, got " << static_cast<int>(prior_mean);
@@ -88,6 +90,10 @@ SurveyMetric::SurveyMetric(const SaliencyGpOptions& options) : origin_(options.s
   if (options.survey_plane == SurveyPlane::kVertical) {
     R_w_s_.col(0) = along;
     R_w_s_.col(1) = Eigen::Vector3d::UnitZ();
+    R_w_s_.col(2) = Eigen::Vector3d(s, -c, 0.0);
+  } else if (options.survey_plane == SurveyPlane::kVerticalLanes) {
+    R_w_s_.col(0) = -Eigen::Vector3d::UnitZ();
+    R_w_s_.col(1) = along;
     R_w_s_.col(2) = Eigen::Vector3d(s, -c, 0.0);
   } else {
     R_w_s_.col(0) = along;

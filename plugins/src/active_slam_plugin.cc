@@ -77,11 +77,15 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   OASIS_ASSIGN_OR_RETURN(settings.gp.survey_heading,
                          config.GetDouble("survey_heading", settings.gp.survey_heading));
   OASIS_ASSIGN_OR_RETURN(const std::string plane, config.GetString("survey_plane", "horizontal"));
-  if (plane == "horizontal" || plane == "vertical") {
-    settings.gp.survey_plane = plane == "horizontal" ? SurveyPlane::kHorizontal : SurveyPlane::kVertical;
+  if (plane == "horizontal") {
+    settings.gp.survey_plane = SurveyPlane::kHorizontal;
+  } else if (plane == "vertical") {
+    settings.gp.survey_plane = SurveyPlane::kVertical;
+  } else if (plane == "vertical_lanes") {
+    settings.gp.survey_plane = SurveyPlane::kVerticalLanes;
   } else {
-    return InvalidArgumentError("config key 'survey_plane': expected horizontal or vertical, got '" +
-                                plane + "'");
+    return InvalidArgumentError(
+        "config key 'survey_plane': expected horizontal, vertical or vertical_lanes, got '" + plane + "'");
   }
   OASIS_RETURN_IF_ERROR(settings.gp.Validate());
   OASIS_ASSIGN_OR_RETURN(settings.fit_gp, config.GetBool("fit_gp", settings.fit_gp));
@@ -92,6 +96,11 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   }
 
   OASIS_ASSIGN_OR_RETURN(settings.footprint, config.GetDouble("footprint", settings.footprint));
+  OASIS_ASSIGN_OR_RETURN(settings.min_link_age, config.GetDouble("min_link_age", settings.min_link_age));
+  if (!(settings.min_link_age >= 0.0)) {
+    return InvalidArgumentError("config key 'min_link_age' must be >= 0 (seconds), got " +
+                                std::to_string(settings.min_link_age));
+  }
   OASIS_ASSIGN_OR_RETURN(const std::string odometry,
                          config.GetString("odometry_sigma", "0.05,0.05,0.01,0.002,0.002,0.01"));
   OASIS_ASSIGN_OR_RETURN(const auto odometry_sigmas, ParseNumbers("odometry_sigma", odometry, 6));
@@ -208,6 +217,7 @@ StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(NodeId current_node,
   problem.link_model = link_model_;
   problem.T_v_c = settings_.T_v_c;
   problem.footprint_radius = settings_.footprint;
+  problem.min_link_age = settings_.min_link_age;
   problem.odometry_information = settings_.odometry_information;
   problem.odometry_step_length = settings_.gp.keyframe_spacing;
   problem.registration_information = settings_.registration_information;

@@ -282,6 +282,24 @@ TEST(SaliencyGpMetric, WeightsAlongTrackByKeyframeSpacingAndCrossTrackByTracklin
                   .isApprox(Eigen::Vector3d(10.0, 1.0, 0.0), 1e-12));
 }
 
+TEST(SaliencyGpMetric, VerticalLanesTakeDepthAsAlongTrack) {
+  SaliencyGpOptions options;
+  options.survey_plane = SurveyPlane::kVerticalLanes;
+  options.survey_heading = 0.4;
+  options.keyframe_spacing = 0.5;
+  options.trackline_spacing = 2.0;
+  ASSERT_TRUE(options.Validate().ok());
+  const SurveyMetric metric(options);
+  const Eigen::Matrix3d& R = metric.rotation_world_survey();
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+  EXPECT_TRUE((R.transpose() * R).isIdentity(1e-12));
+  const Eigen::Vector3d p(1.0, 2.0, -3.0);
+  const Eigen::Vector3d along_hull(std::cos(0.4), std::sin(0.4), 0.0);
+  EXPECT_NEAR(metric.Distance(p, p + Eigen::Vector3d(0, 0, -0.5)), 1.0, 1e-12);  // one keyframe down
+  EXPECT_NEAR(metric.Distance(p, p + 2.0 * along_hull), 1.0, 1e-12);           // one lane along
+  EXPECT_NEAR(metric.Distance(p, p + Eigen::Vector3d(std::sin(0.4), -std::cos(0.4), 0.0)), 1.0, 1e-12);
+}
+
 TEST(SaliencyGpMetric, VerticalSurveyPlaneTakesDepthAsCrossTrack) {
   SaliencyGpOptions options;
   options.survey_plane = SurveyPlane::kVertical;

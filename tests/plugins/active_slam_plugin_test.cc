@@ -77,6 +77,13 @@ TEST(ActiveSlamPluginTest, BadConfigNamesTheKey) {
   const Status bad_plane = plugin.Initialize(*plane);
   EXPECT_NE(bad_plane.message().find("survey_plane"), std::string::npos) << bad_plane.message();
   EXPECT_NE(bad_plane.message().find("diagonal"), std::string::npos) << bad_plane.message();
+  auto age = PluginConfig::Parse("min_link_age = -3\n");
+  ASSERT_TRUE(age.ok());
+  const Status bad_age = plugin.Initialize(*age);
+  EXPECT_NE(bad_age.message().find("min_link_age"), std::string::npos) << bad_age.message();
+  auto lanes = PluginConfig::Parse("survey_plane = vertical_lanes\nmin_link_age = 12\n");
+  ASSERT_TRUE(lanes.ok());
+  EXPECT_TRUE(plugin.Initialize(*lanes).ok());
   auto refit = PluginConfig::Parse("fit_gp_every = 0\n");
   ASSERT_TRUE(refit.ok());
   const Status bad_refit = plugin.Initialize(*refit);

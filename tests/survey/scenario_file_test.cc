@@ -28,6 +28,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.keyframe_spacing, b.keyframe_spacing);
   EXPECT_EQ(a.depth, b.depth);
   EXPECT_EQ(a.standoff, b.standoff);
+  EXPECT_EQ(a.hull_tracklines, b.hull_tracklines);
   EXPECT_EQ(a.speed, b.speed);
   EXPECT_EQ(a.background_saliency, b.background_saliency);
   ASSERT_EQ(a.patches.size(), b.patches.size());
@@ -75,6 +76,7 @@ const char kFullFile[] =
     "keyframe_spacing = 0.4\n"
     "depth = 2.5\n"
     "standoff = 1.75\n"
+    "hull_tracklines = vertical\n"
     "speed = 0.3\n"
     "background_saliency = 0.05\n"
     "patch = 1, -0.5, 4, 2, 0.85\n"
@@ -113,6 +115,7 @@ Scenario FullScenario() {
   s.keyframe_spacing = 0.4;
   s.depth = 2.5;
   s.standoff = 1.75;
+  s.hull_tracklines = HullTracklines::kVertical;
   s.speed = 0.3;
   s.background_saliency = 0.05;
   s.patches = {{1, -0.5, 4, 2, 0.85}, {9, 3, 12, 4.5, 0.7}};
@@ -292,6 +295,7 @@ TEST(ScenarioFile, RefusesMalformedLines) {
       {"int overflow", "iterations = 99999999999\n", 1, {"iterations", "'99999999999'", "out of the range"}},
       {"text int", "det_every = two\n", 1, {"det_every", "'two'", "not an integer"}},
       {"bad kind", "kind = ocean\n", 1, {"kind", "'ocean'", "seafloor or hull"}},
+      {"bad hull tracklines", "hull_tracklines = diagonal\n", 1, {"hull_tracklines", "'diagonal'", "horizontal or vertical"}},
       {"odometry count", "odometry_sigma = 1, 2, 3\n", 1, {"odometry_sigma", "'1, 2, 3'", "3 items", "expected 6"}},
       {"registration count", "registration_sigma = 1, 2, 3, 4\n", 1,
        {"registration_sigma", "4 items", "expected 3"}},

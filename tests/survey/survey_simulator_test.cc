@@ -106,18 +106,24 @@ TEST(SurveySimulatorTest, ProposedPlansAtTracklineEndsAndRecordsOutcomes) {
   // Events at the ends of the first three tracklines and every plan_every metres between.
   ASSERT_GE(result.planning_events.size(), 3u);
   int resolved = 0;
-  for (const PlanningEventRecord& event : result.planning_events) {
+  for (size_t i = 0; i < result.planning_events.size(); ++i) {
+    const PlanningEventRecord& event = result.planning_events[i];
+    SCOPED_TRACE("event " + std::to_string(i));
     EXPECT_GT(event.candidates_propagated, 0);
     EXPECT_GE(event.candidates_processed, 1);
     EXPECT_EQ(event.iterations, scenario.iterations);
     EXPECT_TRUE(event.action == "explore" || event.action == "revisit");
     EXPECT_GT(event.predicted_uncertainty, 0.0);
-    if (std::isfinite(event.actual_uncertainty)) {
+    const bool outcome = std::isfinite(event.actual_uncertainty);
+    // An outcome, or replaced by the next event before its look-ahead ended, or the last.
+    EXPECT_TRUE(outcome || event.superseded || i + 1 == result.planning_events.size());
+    EXPECT_FALSE(outcome && event.superseded);
+    if (outcome) {
       ++resolved;
       EXPECT_GE(event.actual_length, 0.9 * scenario.lookahead);  // less where closures move the estimate
     }
   }
-  EXPECT_GE(resolved, static_cast<int>(result.planning_events.size()) - 2);
+  EXPECT_GE(resolved, 1);
 }
 
 TEST(SurveySimulatorTest, WritesTheSummaryTablesAndPictures) {

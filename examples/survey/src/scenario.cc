@@ -42,6 +42,16 @@ StatusOr<SurveyKind> ParseSurveyKind(const std::string& text) {
   return InvalidArgumentError("survey kind must be 'seafloor' or 'hull', got '" + text + "'");
 }
 
+const char* ToString(HullTracklines tracklines) {
+  return tracklines == HullTracklines::kHorizontal ? "horizontal" : "vertical";
+}
+
+StatusOr<HullTracklines> ParseHullTracklines(const std::string& text) {
+  if (text == "horizontal") return HullTracklines::kHorizontal;
+  if (text == "vertical") return HullTracklines::kVertical;
+  return InvalidArgumentError("hull tracklines must be 'horizontal' or 'vertical', got '" + text + "'");
+}
+
 std::vector<double> Scenario::TracklineOffsets() const {
   std::vector<double> offsets;
   if (!(trackline_spacing > 0.0)) return offsets;
@@ -123,11 +133,13 @@ StatusOr<Scenario> BuiltinScenario(const std::string& name) {
     s.trackline_spacing = 0.6;
     s.patches = {{-1.0, -1.0, 11.0, 0.9, 0.85}};
     s.d_upper = 10.0;  // our calibration: the basin is 10 m long (the paper: 40; see the note)
-    s.threshold = 4.2e-5;  // open-loop ends at ~1.6-1.7x (median of seeds 1-3)
+    // open-loop final U 6.1e-5 (median of seeds 1-5): ends at 1.65x, crosses at ~35%
+    s.threshold = 3.7e-5;
   } else if (name == "basin-alternating") {
-    // METHOD §8: ~15 m × 6 m, ~8 tracklines, offset salient and non-salient rectangles: a
-    // checkerboard of 3.75 m × Δh cells centred on the tracklines, so that neighbouring
-    // tracklines are never salient side by side and the nominal policy alone closes no loops.
+    // METHOD §8: ~15 m × 6 m, ~8 tracklines, offset salient and non-salient rectangles: each
+    // trackline is salient over every other 3.75 m cell (2.25 m of it, centred), offset by one
+    // cell from its neighbours, so that salient stretches of neighbouring tracklines are more
+    // than a footprint apart and the nominal policy alone closes (almost) no loops.
     s.length_u = 15.0;
     s.length_v = 5.95;
     s.trackline_spacing = 0.85;
@@ -135,35 +147,40 @@ StatusOr<Scenario> BuiltinScenario(const std::string& name) {
       const double v0 = (row - 0.5) * s.trackline_spacing;
       for (int column = row % 2; column < 4; column += 2) {
         const double u0 = column * 3.75;
-        s.patches.push_back({u0 - (column == 0 ? 1.0 : 0.0), v0, u0 + 3.75 + (column == 3 ? 1.0 : 0.0),
-                             v0 + s.trackline_spacing, 0.85});
+        s.patches.push_back({u0 + 0.75, v0, u0 + 3.0, v0 + s.trackline_spacing, 0.85});
       }
     }
-    s.threshold = 3.2e-5;  // open-loop ends at ~1.6-1.7x (median of seeds 1-3)
+    // open-loop final U 1.15e-4 (median of seeds 1-5): ends at 1.44x, crosses at ~30-40%
+    s.threshold = 8.0e-5;
   } else if (name == "hull-patches") {
-    // METHOD §8: a hull section ~20 m × 6 m deep, salient patches, one at ~4 m depth.
+    // METHOD §8: a hull section ~20 m × 6 m deep, salient patches, one at ~4 m depth. Vertical
+    // lanes 1.5 m apart (chart u: depth below 0.5 m, v: along the hull).
     s.kind = SurveyKind::kHull;
-    s.length_u = 20.0;
-    s.length_v = 6.0;
+    s.hull_tracklines = HullTracklines::kVertical;
+    s.length_u = 6.0;
+    s.length_v = 19.5;
     s.trackline_spacing = 1.5;
     s.depth = 0.5;
     s.footprint = 2.0;
-    s.patches = {{1.0, -0.5, 4.0, 2.0, 0.85}, {9.0, 3.0, 12.0, 4.5, 0.85}, {16.0, 0.5, 19.0, 2.5, 0.8}};
-    s.threshold = 4.4e-5;  // open-loop ends at ~1.6-1.7x (median of seeds 1-3)
+    s.patches = {{-0.5, 1.0, 2.0, 4.0, 0.85}, {3.0, 9.0, 4.5, 12.0, 0.85}, {0.5, 16.0, 2.5, 19.0, 0.8}};
+    // open-loop final U 1.32e-4 (median of seeds 1-5): ends at 1.65x, crosses at ~45%
+    s.threshold = 8.0e-5;
     s.d_upper = 100.0;
   } else if (name == "hull-large") {
-    // METHOD §8: a hull ~50 m × 8 m deep, mixed saliency.
+    // METHOD §8: a hull ~50 m × 8 m deep, mixed saliency; vertical lanes 2 m apart.
     s.kind = SurveyKind::kHull;
-    s.length_u = 50.0;
-    s.length_v = 8.0;
+    s.hull_tracklines = HullTracklines::kVertical;
+    s.length_u = 8.0;
+    s.length_v = 50.0;
     s.trackline_spacing = 2.0;
     s.depth = 0.5;
     s.footprint = 2.5;
     s.background_saliency = 0.2;
-    s.patches = {{2.0, -1.0, 7.0, 2.5, 0.8},   {12.0, 3.0, 15.0, 6.0, 0.6}, {18.0, -1.0, 22.0, 1.0, 0.9},
-                 {26.0, 5.0, 31.0, 9.0, 0.75}, {34.0, 1.0, 36.0, 4.0, 0.5}, {40.0, -1.0, 46.0, 3.0, 0.85},
-                 {44.0, 6.0, 49.0, 9.0, 0.7}};
-    s.threshold = 5.3e-5;  // open-loop ends at ~1.6-1.7x (median of seeds 1-3)
+    s.patches = {{-1.0, 2.0, 2.5, 7.0, 0.8},   {3.0, 12.0, 6.0, 15.0, 0.6}, {-1.0, 18.0, 1.0, 22.0, 0.9},
+                 {5.0, 26.0, 9.0, 31.0, 0.75}, {1.0, 34.0, 4.0, 36.0, 0.5}, {-1.0, 40.0, 3.0, 46.0, 0.85},
+                 {6.0, 44.0, 9.0, 49.0, 0.7}};
+    // open-loop final U 2.23e-4 (median of seeds 1-5): ends at 1.65x, crosses at ~50%
+    s.threshold = 1.35e-4;
     s.alpha = 0.75;
     s.d_upper = 100.0;
     s.plan_every = 10.0;

@@ -14,7 +14,7 @@
 namespace oasis::survey {
 namespace {
 
-enum class KeyType { kBase, kName, kKind, kDouble, kInt, kOdometrySigma, kRegistrationSigma, kPatch, kPatches };
+enum class KeyType { kBase, kName, kKind, kHullTracklines, kDouble, kInt, kOdometrySigma, kRegistrationSigma, kPatch, kPatches };
 
 // One key of the format. The table's order is the order FormatScenario writes them in, each
 // `section` (if any) as a comment before its key.
@@ -47,6 +47,7 @@ const std::vector<Key>& Keys() {
       Real("keyframe_spacing", &Scenario::keyframe_spacing),
       Real("depth", &Scenario::depth),
       Real("standoff", &Scenario::standoff),
+      Special("hull_tracklines", KeyType::kHullTracklines),
       Real("speed", &Scenario::speed),
       Real("background_saliency", &Scenario::background_saliency, "Imagery"),
       Special("patch", KeyType::kPatch),
@@ -239,6 +240,12 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
         scenario.kind = *kind;
         break;
       }
+      case KeyType::kHullTracklines: {
+        StatusOr<HullTracklines> tracklines = ParseHullTracklines(std::string(value));
+        if (!tracklines.ok()) return at.Error(key, value, "is not horizontal or vertical");
+        scenario.hull_tracklines = *tracklines;
+        break;
+      }
       case KeyType::kDouble:
         if (const char* problem = ParseReal(value, &(scenario.*entry->real))) return at.Error(key, value, problem);
         break;
@@ -314,6 +321,9 @@ std::string FormatScenario(const Scenario& scenario) {
         break;
       case KeyType::kKind:
         out << "kind = " << ToString(scenario.kind) << "\n";
+        break;
+      case KeyType::kHullTracklines:
+        out << "hull_tracklines = " << ToString(scenario.hull_tracklines) << "\n";
         break;
       case KeyType::kDouble:
         out << key.key << " = " << Number(scenario.*key.real) << "\n";

@@ -76,7 +76,12 @@ std::vector<NodeId> SlamSession::ProposeLinks(NodeId current,
     // Near-coincident estimates give an ill-defined bearing: not proposed (kMinimumLinkBaseline).
     if (distance < scenario_.footprint && distance >= kMinimumLinkBaseline) overlapping.emplace_back(distance, id);
   }
-  std::sort(overlapping.begin(), overlapping.end());
+  // The most textured overlapping images first (nearest first among equals): the ones worth the
+  // effort of a registration, as the planner's link proposals assume.
+  std::sort(overlapping.begin(), overlapping.end(), [&](const auto& a, const auto& b) {
+    const double sa = graph_.Metadata(a.second)->local_saliency, sb = graph_.Metadata(b.second)->local_saliency;
+    return sa != sb ? sa > sb : a.first < b.first;
+  });
   std::vector<NodeId> links;
   for (const auto& [distance, id] : overlapping) {
     if (static_cast<int>(links.size()) >= scenario_.links_per_keyframe) break;

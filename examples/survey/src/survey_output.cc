@@ -91,8 +91,11 @@ std::string SummaryJson(const SurveyResult& result) {
     json.Key("action").String(e.action);
     json.Key("predicted_uncertainty").Double(e.predicted_uncertainty);
     json.Key("predicted_length_m").Double(e.predicted_length);
+    json.Key("expected_registrations").Double(e.expected_registrations);
     json.Key("actual_uncertainty").Double(e.actual_uncertainty);
     json.Key("actual_length_m").Double(e.actual_length);
+    json.Key("actual_registrations").Int(e.actual_registrations);
+    json.Key("superseded").Bool(e.superseded);
     json.EndObject();
   }
   json.EndArray();

@@ -16,58 +16,61 @@ std::string In(const std::string& directory, const char* file) {
   return (std::filesystem::path(directory) / file).string();
 }
 
-plot::Grid ChartGrid(const World& world) {
+// The picture box: the chart grown by kMapMargin, in map coordinates (World::MapOf).
+plot::Grid MapGrid(const World& world) {
   const Scenario& s = world.scenario();
+  const Eigen::Vector2d a = world.MapOf(world.PositionAt(-kMapMargin, -kMapMargin));
+  const Eigen::Vector2d b = world.MapOf(world.PositionAt(s.length_u + kMapMargin, s.length_v + kMapMargin));
+  const Eigen::Vector2d low = a.cwiseMin(b), size = (a - b).cwiseAbs();
   plot::Grid grid;
-  grid.x0 = -kMapMargin;
-  grid.y0 = -kMapMargin;
+  grid.x0 = low.x();
+  grid.y0 = low.y();
   grid.dx = grid.dy = kMapCell;
-  grid.nx = static_cast<int>(std::ceil((s.length_u + 2 * kMapMargin) / kMapCell));
-  grid.ny = static_cast<int>(std::ceil((s.length_v + 2 * kMapMargin) / kMapCell));
+  grid.nx = static_cast<int>(std::ceil(size.x() / kMapCell));
+  grid.ny = static_cast<int>(std::ceil(size.y() / kMapCell));
   grid.values.resize(static_cast<size_t>(grid.nx) * grid.ny);
   return grid;
 }
 
-Eigen::Vector2d CellCentre(const plot::Grid& grid, int i, int j) {
-  return {grid.x0 + (i + 0.5) * grid.dx, grid.y0 + (j + 0.5) * grid.dy};
+// The vehicle positions imaging each cell's centre, row by row.
+std::vector<Eigen::Vector3d> CellPositions(const World& world, const plot::Grid& grid) {
+  std::vector<Eigen::Vector3d> positions;
+  for (int j = 0; j < grid.ny; ++j) {
+    for (int i = 0; i < grid.nx; ++i) {
+      positions.push_back(world.PositionOnMap({grid.x0 + (i + 0.5) * grid.dx, grid.y0 + (j + 0.5) * grid.dy}));
+    }
+  }
+  return positions;
 }
 
 plot::Grid TrueSaliencyGrid(const World& world) {
-  plot::Grid grid = ChartGrid(world);
-  for (int j = 0; j < grid.ny; ++j) {
-    for (int i = 0; i < grid.nx; ++i) {
-      const Eigen::Vector2d c = CellCentre(grid, i, j);
-      grid.values[j * grid.nx + i] = world.TrueSaliency(c.x(), c.y());
-    }
+  plot::Grid grid = MapGrid(world);
+  const std::vector<Eigen::Vector3d> positions = CellPositions(world, grid);
+  for (size_t k = 0; k < positions.size(); ++k) {
+    const Eigen::Vector2d chart = world.ChartOf(positions[k]);
+    grid.values[k] = world.TrueSaliency(chart.x(), chart.y());
   }
   return grid;
 }
 
 StatusOr<plot::Grid> PredictedSaliencyGrid(const World& world, const SaliencyGp& saliency) {
-  plot::Grid grid = ChartGrid(world);
-  std::vector<Eigen::Vector3d> positions;
-  for (int j = 0; j < grid.ny; ++j) {
-    for (int i = 0; i < grid.nx; ++i) {
-      const Eigen::Vector2d c = CellCentre(grid, i, j);
-      positions.push_back(world.PositionAt(c.x(), c.y()));
-    }
-  }
+  plot::Grid grid = MapGrid(world);
   std::vector<SaliencyPrediction> predictions;
-  OASIS_RETURN_IF_ERROR(saliency.PredictBatch(positions, &predictions));
+  OASIS_RETURN_IF_ERROR(saliency.PredictBatch(CellPositions(world, grid), &predictions));
   for (size_t k = 0; k < predictions.size(); ++k) grid.values[k] = std::clamp(predictions[k].mean, 0.0, 1.0);
   return grid;
 }
 
-struct ChartTrack {
-  std::vector<double> u, v;
+struct MapTrack {
+  std::vector<double> x, y;
 };
 
-ChartTrack TrackOf(const World& world, const SurveyResult& result, Eigen::Vector3d KeyframeRecord::*field) {
-  ChartTrack track;
+MapTrack TrackOf(const World& world, const SurveyResult& result, Eigen::Vector3d KeyframeRecord::*field) {
+  MapTrack track;
   for (const KeyframeRecord& k : result.keyframes) {
-    const Eigen::Vector2d c = world.ChartOf(k.*field);
-    track.u.push_back(c.x());
-    track.v.push_back(c.y());
+    const Eigen::Vector2d p = world.MapOf(k.*field);
+    track.x.push_back(p.x());
+    track.y.push_back(p.y());
   }
   return track;
 }
@@ -78,9 +81,12 @@ std::vector<plot::Segment> LoopClosureLinks(const World& world, const SurveyResu
     if (!r.success) continue;
     const KeyframeRecord& a = result.keyframes[r.target];
     const KeyframeRecord& b = result.keyframes[r.current];
-    const Eigen::Vector2d ca = world.ChartOf(a.true_position), cb = world.ChartOf(b.true_position);
-    links.push_back(against_time ? plot::Segment{a.time, ca.y(), b.time, cb.y()}
-                                 : plot::Segment{ca.x(), ca.y(), cb.x(), cb.y()});
+    if (against_time) {
+      links.push_back({a.time, world.ChartOf(a.true_position).y(), b.time, world.ChartOf(b.true_position).y()});
+    } else {
+      const Eigen::Vector2d ma = world.MapOf(a.true_position), mb = world.MapOf(b.true_position);
+      links.push_back({ma.x(), ma.y(), mb.x(), mb.y()});
+    }
   }
   return links;
 }
@@ -93,22 +99,22 @@ std::string Title(const SurveyResult& result, const std::string& what) {
 
 Status WriteSurveyPictures(const SurveyResult& result, const World& world, const SaliencyGp& saliency,
                            const std::string& directory) {
-  const char* v_label = world.scenario().kind == SurveyKind::kSeafloor ? "v, cross-track (m)" : "v, depth below top trackline (m)";
+  const std::string x_label = world.MapLabel(0), y_label = world.MapLabel(1);
   {
     plot::Figure figure(1000, 600);
-    figure.SetTitle(Title(result, "trajectory and loop closures")).SetXLabel("u, along-track (m)").SetYLabel(v_label);
+    figure.SetTitle(Title(result, "trajectory and loop closures")).SetXLabel(x_label).SetYLabel(y_label);
     figure.SetEqualAspect();
     figure.AddGrid("true saliency", TrueSaliencyGrid(world), 0.0, 1.0);
     figure.AddSegments("loop closures", LoopClosureLinks(world, result, false), plot::kRed, 1);
-    const ChartTrack truth = TrackOf(world, result, &KeyframeRecord::true_position);
-    const ChartTrack estimate = TrackOf(world, result, &KeyframeRecord::final_estimate);
-    figure.AddLine("true", truth.u, truth.v, plot::kBlack, 2);
-    figure.AddLine("SLAM (final)", estimate.u, estimate.v, plot::kOrange, 1, true);
+    const MapTrack truth = TrackOf(world, result, &KeyframeRecord::true_position);
+    const MapTrack estimate = TrackOf(world, result, &KeyframeRecord::final_estimate);
+    figure.AddLine("true", truth.x, truth.y, plot::kBlack, 2);
+    figure.AddLine("SLAM (final)", estimate.x, estimate.y, plot::kOrange, 1, true);
     OASIS_RETURN_IF_ERROR(figure.WritePng(In(directory, "trajectory_top.png")));
   }
   {
     plot::Figure figure(1000, 500);
-    figure.SetTitle(Title(result, "cross-track position against time")).SetXLabel("time (s)").SetYLabel(v_label);
+    figure.SetTitle(Title(result, "cross-track position against time")).SetXLabel("time (s)").SetYLabel("cross-track position v (m)");
     std::vector<double> time, v;
     for (const KeyframeRecord& k : result.keyframes) {
       time.push_back(k.time);
@@ -122,12 +128,12 @@ Status WriteSurveyPictures(const SurveyResult& result, const World& world, const
                                                    In(directory, "uncertainty.png")));
   {
     OASIS_ASSIGN_OR_RETURN(const plot::Grid predicted, PredictedSaliencyGrid(world, saliency));
-    const ChartTrack estimate = TrackOf(world, result, &KeyframeRecord::final_estimate);
+    const MapTrack estimate = TrackOf(world, result, &KeyframeRecord::final_estimate);
     plot::Figure left(700, 450), right(700, 450);
-    left.SetTitle("GP predicted saliency (keyframes: dots)").SetXLabel("u (m)").SetYLabel(v_label).SetEqualAspect();
+    left.SetTitle("GP predicted saliency (keyframes: dots)").SetXLabel(x_label).SetYLabel(y_label).SetEqualAspect();
     left.AddGrid("S_L", predicted, 0.0, 1.0);
-    left.AddPoints("", estimate.u, estimate.v, plot::kBlack, 1);
-    right.SetTitle("true saliency").SetXLabel("u (m)").SetYLabel(v_label).SetEqualAspect();
+    left.AddPoints("", estimate.x, estimate.y, plot::kBlack, 1);
+    right.SetTitle("true saliency").SetXLabel(x_label).SetYLabel(y_label).SetEqualAspect();
     right.AddGrid("S_L", TrueSaliencyGrid(world), 0.0, 1.0);
     OASIS_RETURN_IF_ERROR(plot::WritePngRow({&left, &right}, In(directory, "saliency.png")));
   }

@@ -55,6 +55,7 @@ struct PendingEvent {
   int index = 0;             // into planning_events
   double policy_end = 0.0;   // arc length of the last look-ahead pose
   double path_at_event = 0.0;
+  int closures_at_event = 0;
 };
 
 }  // namespace
@@ -112,6 +113,7 @@ class SurveySimulator::Impl {
   std::vector<Pose3> true_poses_;
   std::vector<double> path_lengths_;  // per keyframe id
   double path_length_ = 0.0;
+  int closures_ = 0;                   // successful registrations so far
   double time_ = 0.0;
   double policy_s_ = 0.0;              // arc length reached on the nominal policy
   double last_decision_s_ = -1.0;
@@ -128,11 +130,21 @@ Status SurveySimulator::Impl::SetUpPlugin() {
   OASIS_ASSIGN_OR_RETURN(PluginPtr plugin, registry_.Create(ActiveSlamPlugin::kName));
   const Scenario& s = scenario_;
   const bool seafloor = s.kind == SurveyKind::kSeafloor;
-  // The sampled region in survey-frame coordinates (seafloor: world x, y; hull: x and world z).
-  const double a0 = -kRegionMargin;
-  const double b0 = seafloor ? -kRegionMargin : -(s.depth + s.length_v) - kRegionMargin;
-  const std::string region = Number(a0) + "," + Number(b0) + "," + Number(s.length_u + 2 * kRegionMargin) +
-                             "," + Number(s.length_v + 2 * kRegionMargin);
+  // The sampled region, the chart grown by kRegionMargin, in the plugin's survey-frame
+  // coordinates (the projections on the survey frame's along- and cross-track axes).
+  const SurveyPlane plane = world_.GpSurveyPlane();
+  SaliencyGpOptions frame;
+  frame.survey_plane = plane;
+  const Eigen::Matrix3d R_w_s = SurveyMetric(frame).rotation_world_survey();
+  const Eigen::Vector3d corner_a = world_.PositionAt(-kRegionMargin, -kRegionMargin);
+  const Eigen::Vector3d corner_b = world_.PositionAt(s.length_u + kRegionMargin, s.length_v + kRegionMargin);
+  const Eigen::Vector2d a(R_w_s.col(0).dot(corner_a), R_w_s.col(1).dot(corner_a));
+  const Eigen::Vector2d b(R_w_s.col(0).dot(corner_b), R_w_s.col(1).dot(corner_b));
+  const Eigen::Vector2d low = a.cwiseMin(b), size = (a - b).cwiseAbs();
+  const std::string region = Number(low.x()) + "," + Number(low.y()) + "," + Number(size.x()) + "," + Number(size.y());
+  const char* plane_name = plane == SurveyPlane::kHorizontal ? "horizontal"
+                           : plane == SurveyPlane::kVertical ? "vertical"
+                                                             : "vertical_lanes";
   PluginConfig config;
   const std::vector<std::pair<std::string, std::string>> values = {
       {"alpha", Number(s.alpha)},
@@ -149,9 +161,11 @@ Status SurveySimulator::Impl::SetUpPlugin() {
       {"iterations", std::to_string(s.iterations)},
       {"keyframe_spacing", Number(s.keyframe_spacing)},
       {"trackline_spacing", Number(s.trackline_spacing)},
-      {"survey_plane", seafloor ? "horizontal" : "vertical"},
+      {"survey_plane", plane_name},
       {"fit_gp_every", std::to_string(s.gp_refit_every)},
       {"footprint", Number(s.footprint)},
+      // SLAM tries no registration within 2·footprint of path back (SlamSession::ProposeLinks).
+      {"min_link_age", Number(2.0 * s.footprint / s.speed)},
       {"odometry_sigma", Join(s.odometry_sigma)},
       {"registration_sigma", Number(s.registration_sigma[0]) + "," + Number(s.registration_sigma[1]) +
                                  "," + Number(s.registration_sigma[2])},
@@ -256,6 +270,7 @@ Status SurveySimulator::Impl::AttemptRegistrations(NodeId id) {
             .normalized();
     OASIS_RETURN_IF_ERROR(slam_.AddRegistration(target, id, measurement));
     closed = true;
+    ++closures_;
   }
   if (closed) OASIS_RETURN_IF_ERROR(slam_.Optimize());
   return Status::Ok();
@@ -356,6 +371,9 @@ Status SurveySimulator::Impl::PlanProposed(NodeId current) {
     previous = corner;
   }
   if (lookahead.empty()) return Status::Ok();
+  // A plan still being carried out is replaced: it has no outcome to compare with.
+  for (const PendingEvent& pending : pending_) result_.planning_events[pending.index].superseded = true;
+  pending_.clear();
   OASIS_ASSIGN_OR_RETURN(std::shared_ptr<const InformationSnapshot> snapshot, slam_.Snapshot());
   host_.Dispatch(snapshot);
   const PluginState state = host_.states().front();
@@ -374,10 +392,11 @@ Status SurveySimulator::Impl::PlanProposed(NodeId current) {
   event.action = ToString(plan->action);
   event.predicted_uncertainty = plan->predicted_uncertainty;
   event.predicted_length = plan->predicted_length;
+  event.expected_registrations = plan->expected_registrations;
   event.actual_uncertainty = std::nan("");
   event.actual_length = std::nan("");
   result_.planning_events.push_back(event);
-  pending_.push_back({static_cast<int>(result_.planning_events.size()) - 1, s_end, path_length_});
+  pending_.push_back({static_cast<int>(result_.planning_events.size()) - 1, s_end, path_length_, closures_});
   if (plan->action == PlanAction::kRevisit) {
     std::vector<Eigen::Vector3d> waypoints;
     for (const Pose3& pose : plan->revisit_path) waypoints.push_back(pose.translation);
@@ -395,6 +414,7 @@ void SurveySimulator::Impl::ResolvePendingEvents() {
     PlanningEventRecord& event = result_.planning_events[it->index];
     event.actual_uncertainty = result_.keyframes.back().uncertainty;
     event.actual_length = path_length_ - it->path_at_event;
+    event.actual_registrations = closures_ - it->closures_at_event;
     it = pending_.erase(it);
   }
 }
@@ -410,8 +430,7 @@ Status SurveySimulator::Impl::FitFinalSaliency() {
   SaliencyGpOptions options;
   options.keyframe_spacing = scenario_.keyframe_spacing;
   options.trackline_spacing = scenario_.trackline_spacing;
-  options.survey_plane =
-      scenario_.kind == SurveyKind::kSeafloor ? SurveyPlane::kHorizontal : SurveyPlane::kVertical;
+  options.survey_plane = world_.GpSurveyPlane();
   if (positions.size() >= 2) {
     OASIS_ASSIGN_OR_RETURN(options, FitSaliencyGpHyperparameters(options, positions, saliency, {}));
   }

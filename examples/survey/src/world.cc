@@ -9,14 +9,44 @@ namespace oasis::survey {
 
 World::World(Scenario scenario) : scenario_(std::move(scenario)) {}
 
+namespace {
+
+bool VerticalLanes(const Scenario& scenario) {
+  return scenario.kind == SurveyKind::kHull && scenario.hull_tracklines == HullTracklines::kVertical;
+}
+
+}  // namespace
+
 Eigen::Vector3d World::PositionAt(double u, double v) const {
   if (scenario_.kind == SurveyKind::kSeafloor) return Eigen::Vector3d(u, v, -scenario_.depth);
+  if (VerticalLanes(scenario_)) return Eigen::Vector3d(v, -scenario_.standoff, -(scenario_.depth + u));
   return Eigen::Vector3d(u, -scenario_.standoff, -(scenario_.depth + v));
 }
 
 Eigen::Vector2d World::ChartOf(const Eigen::Vector3d& position) const {
   if (scenario_.kind == SurveyKind::kSeafloor) return position.head<2>();
+  if (VerticalLanes(scenario_)) return Eigen::Vector2d(-position.z() - scenario_.depth, position.x());
   return Eigen::Vector2d(position.x(), -position.z() - scenario_.depth);
+}
+
+SurveyPlane World::GpSurveyPlane() const {
+  if (scenario_.kind == SurveyKind::kSeafloor) return SurveyPlane::kHorizontal;
+  return VerticalLanes(scenario_) ? SurveyPlane::kVerticalLanes : SurveyPlane::kVertical;
+}
+
+Eigen::Vector2d World::MapOf(const Eigen::Vector3d& position) const {
+  if (scenario_.kind == SurveyKind::kSeafloor) return position.head<2>();
+  return Eigen::Vector2d(position.x(), position.z());
+}
+
+Eigen::Vector3d World::PositionOnMap(const Eigen::Vector2d& map_point) const {
+  if (scenario_.kind == SurveyKind::kSeafloor) return Eigen::Vector3d(map_point.x(), map_point.y(), -scenario_.depth);
+  return Eigen::Vector3d(map_point.x(), -scenario_.standoff, map_point.y());
+}
+
+std::string World::MapLabel(int axis) const {
+  if (scenario_.kind == SurveyKind::kSeafloor) return axis == 0 ? "x (m)" : "y (m)";
+  return axis == 0 ? "x, along the hull (m)" : "z, up (m)";
 }
 
 Eigen::Quaterniond World::NominalRotation() const {
@@ -35,10 +65,9 @@ SurveyRegion World::Region(double margin) const {
   region.length_u = scenario_.length_u + 2.0 * margin;
   region.length_v = scenario_.length_v + 2.0 * margin;
   region.origin = PositionAt(u0, v0);
-  region.axis_u = Eigen::Vector3d::UnitX();
-  // Chart v grows along world y (seafloor) or downwards (hull).
-  region.axis_v = scenario_.kind == SurveyKind::kSeafloor ? Eigen::Vector3d::UnitY()
-                                                          : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
+  // The directions in which chart u and v grow.
+  region.axis_u = (PositionAt(1.0, 0.0) - PositionAt(0.0, 0.0)).normalized();
+  region.axis_v = (PositionAt(0.0, 1.0) - PositionAt(0.0, 0.0)).normalized();
   return region;
 }
 

@@ -2,7 +2,8 @@
 // each registration is to succeed (Kim & Eustice 2013; METHOD §4).
 //
 // Candidates are the snapshot's keyframes closer than the camera footprint (in the survey
-// region's plane). Each is scored by the expected information gain of the registration times the
+// region's plane) and, when the problem sets min_link_age, captured at least that long before the
+// current keyframe. Each is scored by the expected information gain of the registration times the
 // target's saliency,
 //     score = S_Lt · ½ log |I + J Σ Jᵀ|,      J = [J_t  J_v]  (whitened 5×12 registration Jacobian)
 // with Σ = blockdiag(Σ_t, Σ_c): the target's marginal and the current pose's marginal standing in
@@ -52,6 +53,7 @@ class LinkProposer {
   int max_links_;
   double min_probability_;
   Matrix6d current_marginal_;
+  double latest_target_time_;  // targets captured later are not proposed (+inf: no limit)
   std::shared_ptr<const SpatialIndex> keyframes_;
   mutable std::unordered_map<int, Matrix6d> marginal_cache_;
 };

@@ -49,6 +49,11 @@ struct PlanningProblem {
   // A past keyframe can register with a virtual pose when their positions are closer than this
   // (in the region's plane), metres, > 0.
   double footprint_radius = 1.0;
+  // Loop closures are tried only with keyframes captured at least this long before the current
+  // one (seconds, by the snapshot's metadata time; keyframes without a time are not excluded): the
+  // robot's SLAM does not register a keyframe with its immediate predecessors, so the planner must
+  // not expect such registrations either. ≥ 0, default 0 (no exclusion).
+  double min_link_age = 0.0;
   // Information of one odometry step of odometry_step_length metres (order x y z θx θy θz); a
   // step of s metres gets odometry_step_length/s times it (noise variance grows with distance),
   // so the prediction does not depend on how finely a path is cut into virtual poses.

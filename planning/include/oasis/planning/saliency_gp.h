@@ -91,6 +91,10 @@ enum class SurveyPlane {
   // Survey frame: x = (cos ψ, sin ψ, 0) along-track, y = world z cross-track (depth),
   // z = (sin ψ, −cos ψ, 0) normal to the hull.
   kVertical,
+  // Ship-hull survey in vertical lanes: tracklines run down (and up) the hull, stepped along it
+  // at heading ψ. Survey frame: x = −world z along-track (down), y = (cos ψ, sin ψ, 0)
+  // cross-track (along the hull), z = (sin ψ, −cos ψ, 0) normal to the hull.
+  kVerticalLanes,
 };
 const char* ToString(SurveyPlane survey_plane);
 

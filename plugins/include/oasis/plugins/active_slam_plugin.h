@@ -15,16 +15,19 @@
 //            seed [1]
 //   budget:  budget_ms [1000] (0: none), iterations [0] (0: none) — at least one must be set
 //   GP:      trackline_spacing (Δh) [2], survey_heading (rad) [0],
-//            survey_plane (horizontal: seafloor | vertical: hull) [horizontal], fit_gp [true],
+//            survey_plane (horizontal: seafloor | vertical: hull, horizontal tracklines |
+//            vertical_lanes: hull, tracklines down the hull) [horizontal], fit_gp [true],
 //            fit_gp_every (refit the hyperparameters on every N-th snapshot, keep them between;
 //            the GP itself is retrained on every snapshot) [1]
-//   models:  footprint [1.5], odometry_sigma (6 numbers per Δd step: x,y,z,roll,pitch,yaw)
+//   models:  footprint [1.5], min_link_age (seconds: no registrations expected with keyframes
+//            younger than this, as the robot's SLAM tries none) [0], odometry_sigma (6 numbers per Δd step: x,y,z,roll,pitch,yaw)
 //            [0.05,0.05,0.01,0.002,0.002,0.01], registration_sigma (az,el,rot) [0.02,0.02,0.01],
 //            depth_sigma [0.01] (0: none), attitude_sigma [0.002] (0: none),
 //            camera (down|forward) [down]
 //   region:  region = a0,b0,length_u,length_v: the rectangle a ∈ [a0, a0 + length_u] along-track,
 //            b ∈ [b0, b0 + length_v] cross-track in survey-frame coordinates (horizontal at
-//            heading 0: world x, y; vertical: along-track and world z), in the survey plane
+//            heading 0: world x, y; vertical: along-track and world z; vertical_lanes: −world z and
+//            along the hull), in the survey plane
 //            through the current pose [the keyframes' bounding box, grown by region_margin [2] m]
 #pragma once
 
@@ -73,6 +76,7 @@ class ActiveSlamPlugin final : public Plugin {
     bool fit_gp = true;
     int fit_gp_every = 1;
     double footprint = 1.5;
+    double min_link_age = 0.0;
     Matrix6d odometry_information = Matrix6d::Identity();
     Eigen::Matrix<double, 5, 5> registration_information = Eigen::Matrix<double, 5, 5>::Identity();
     double depth_information = 0.0;

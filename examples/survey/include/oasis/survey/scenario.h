@@ -6,10 +6,11 @@
 // length_v] across them (tracklines at v = 0, Δh, 2Δh, … ≤ length_v).
 //   seafloor: chart (u, v) is world (x, y); the vehicle holds depth `depth` (world z = −depth),
 //             heading 0, camera looking down.
-//   hull:     the hull is the vertical plane world y = 0; chart u is world x, chart v the depth
-//             below the top trackline (world z = −(depth + v)); the vehicle holds a standoff
-//             of `standoff` metres (world y = −standoff), faces the hull (heading +90°) and its
-//             camera looks forward at it.
+//   hull:     the hull is the vertical plane world y = 0; the vehicle holds a standoff of
+//             `standoff` metres (world y = −standoff), faces the hull (heading +90°) and its
+//             camera looks forward at it. With horizontal hull tracklines chart u is world x and
+//             v the depth below the top trackline (world z = −(depth + v)); with vertical ones
+//             (lanes down and up the hull) u is the depth below `depth` and v is world x.
 // Built-in scenarios: BuiltinScenario(name). Users write their own in a scenario file
 // (scenario_file.h, docs/scenario_file.md).
 #pragma once
@@ -26,6 +27,13 @@ enum class SurveyKind { kSeafloor, kHull };
 const char* ToString(SurveyKind kind);
 // "seafloor" | "hull"; InvalidArgument naming the text otherwise.
 StatusOr<SurveyKind> ParseSurveyKind(const std::string& text);
+
+// How a hull survey's tracklines run: horizontally (stacked in depth) or vertically (lanes down
+// and up the hull, stepped along it).
+enum class HullTracklines { kHorizontal, kVertical };
+const char* ToString(HullTracklines tracklines);
+// "horizontal" | "vertical"; InvalidArgument naming the text otherwise.
+StatusOr<HullTracklines> ParseHullTracklines(const std::string& text);
 
 // A rectangle of the chart with its true image saliency S_L ∈ [0, 1].
 struct SaliencyPatch {
@@ -44,6 +52,7 @@ struct Scenario {
   double keyframe_spacing = 0.5;    // Δd, metres between keyframes, > 0
   double depth = 5.0;               // seafloor: survey depth; hull: top trackline's depth; ≥ 0
   double standoff = 1.5;            // hull only: distance from the hull, metres, > 0
+  HullTracklines hull_tracklines = HullTracklines::kHorizontal;  // hull only
   double speed = 0.25;              // metres per second (keyframe time stamps only), > 0
 
   // --- Imagery: the true local saliency (later patches override earlier ones) ---

@@ -30,9 +30,9 @@ class SlamSession {
 
   // Adds keyframe `id` (ids increase by one from 0) with an initial estimate from dead reckoning.
   Status AddKeyframe(NodeId id, const KeyframeMeasurement& measurement);
-  // The past keyframes SLAM proposes to register the newest one with: the nearest ones whose
-  // estimated camera footprint overlaps (in the survey plane), at least 2·footprint of path
-  // back, at most links_per_keyframe of them.
+  // The past keyframes SLAM proposes to register the newest one with: those whose estimated
+  // camera footprint overlaps (in the survey plane), at least 2·footprint of path back, the most
+  // salient (by measured S_L) first, at most links_per_keyframe of them.
   std::vector<NodeId> ProposeLinks(NodeId current, const std::vector<double>& path_lengths) const;
   Status AddRegistration(NodeId target, NodeId current,
                          const CameraRegistrationMeasurement& measurement);

@@ -52,9 +52,13 @@ struct PlanningEventRecord {
   std::string action;                // "explore" | "revisit"
   double predicted_uncertainty = 0.0;
   double predicted_length = 0.0;     // metres to the end of the look-ahead
-  // Measured when the vehicle reaches the end of the look-ahead (NaN if the survey ended first).
+  double expected_registrations = 0.0;  // Σ P_L of the registrations the selected path proposes
+  // Measured when the vehicle reaches the end of the look-ahead: NaN if the survey ended first or
+  // the next planning event came before (superseded: the plan was not carried out whole).
   double actual_uncertainty = 0.0;
   double actual_length = 0.0;
+  int actual_registrations = 0;      // loop closures made on the way
+  bool superseded = false;
 };
 
 struct SurveySummary {

@@ -3,11 +3,14 @@
 // registration model). The SLAM side and the planner never read it; they see only the sensors.
 #pragma once
 
+#include <string>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "oasis/core/pose3.h"
 #include "oasis/planning/planning_problem.h"
+#include "oasis/planning/saliency_gp.h"
 #include "oasis/survey/scenario.h"
 
 namespace oasis::survey {
@@ -29,6 +32,14 @@ class World {
   Pose3 CameraExtrinsic() const;
   // The area the planner may sample: the chart box grown by `margin`, in the vehicle's plane.
   SurveyRegion Region(double margin) const;
+  // How the tracklines lie for the saliency GP's metric (docs: SurveyPlane).
+  SurveyPlane GpSurveyPlane() const;
+  // Pictures show the survey as seen by the camera: the seafloor from above (world x, y) or the
+  // hull face-on (world x, z). MapOf gives a position's picture coordinates, PositionOnMap the
+  // vehicle position imaging a picture point, MapLabel the axes' names.
+  Eigen::Vector2d MapOf(const Eigen::Vector3d& position) const;
+  Eigen::Vector3d PositionOnMap(const Eigen::Vector2d& map_point) const;
+  std::string MapLabel(int axis) const;
 
   // The true local saliency at chart point (u, v): the last patch containing it, else the
   // background.
