@@ -4,13 +4,14 @@
 //
 // Prints a table of medians (path length, mean and max U/U_upper while exploring, final U/U_upper,
 // loop closures, revisits) and writes DIR/compare.json ({"strategies": {NAME: {"median": {…},
-// "runs": […]}}}), DIR/uncertainty_comparison.png (seed 1's run of each strategy, or the first
-// seed's) and each run's own files in DIR/<strategy>-seed<K>/ (as oasis_survey --out). Runs go on
+// "runs": […]}}}), DIR/uncertainty_comparison.png (the first seed's run of each strategy) and
+// each run's own files in DIR/<strategy>-seed<K>/ (as oasis_survey --out). Runs go on
 // --jobs threads. Exit codes: 0 ok, 1 bad input, 2 simulation failure.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -98,12 +99,12 @@ int main(int argc, char** argv) {
   const auto worker = [&] {
     for (size_t i = next++; i < runs.size(); i = next++) {
       auto simulator = SurveySimulator::Create(*scenario, runs[i].strategy, runs[i].seed);
-      if (!simulator.ok()) {
+      if (simulator.ok()) {
+        runs[i].result = (*simulator)->Run();
+        simulators[i] = std::move(*simulator);
+      } else {
         runs[i].result = simulator.status();
-        continue;
       }
-      runs[i].result = (*simulator)->Run();
-      simulators[i] = std::move(*simulator);
       std::lock_guard<std::mutex> lock(print);
       const int finished = ++done;
       if (runs[i].result.ok()) {
@@ -146,18 +147,18 @@ int main(int argc, char** argv) {
       if (run.strategy != strategy) continue;
       summaries.push_back(run.result->Summarize());
       prediction_errors.push_back(ComputePredictionErrors(*run.result).median_uncertainty_relative_error);
-      if (first == nullptr || run.seed == seeds.front()) first = &*run.result;
+      if (first == nullptr) first = &*run.result;  // runs are in seed order: the first seed's
     }
     first_runs.push_back(first);
     const SurveySummary median = MedianSummary(summaries);
-    std::sort(prediction_errors.begin(), prediction_errors.end());
-    const double prediction = prediction_errors[prediction_errors.size() / 2];
+    const double prediction = Median(prediction_errors);  // NaN without resolved events
     std::printf("%-10s %10.1f %10.2f %10.2f %10.2f %8d %8d %12s\n", ToString(strategy), median.path_length_m,
                 median.exploration_mean_uncertainty_fraction, median.exploration_max_uncertainty_fraction,
                 median.final_uncertainty_fraction, median.loop_closures, median.revisits,
-                strategy == Strategy::kProposed ? std::to_string(prediction).substr(0, 5).c_str() : "-");
+                std::isfinite(prediction) ? std::to_string(prediction).substr(0, 5).c_str() : "-");
     json.Key(ToString(strategy)).BeginObject().Key("median").BeginObject();
     WriteSummaryFields(median, &json);
+    json.Key("median_uncertainty_relative_error").Double(prediction);
     json.EndObject().Key("runs").BeginArray();
     for (const Run& run : runs) {
       if (run.strategy != strategy) continue;

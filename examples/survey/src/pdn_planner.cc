@@ -1,5 +1,6 @@
 #include "oasis/survey/pdn_planner.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "oasis/core/covariance_recovery.h"
@@ -50,6 +51,12 @@ StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const Informa
                                                    NodeId current, const std::vector<double>& path_lengths,
                                                    const LinkModel& link_model, const PdnInputs& inputs) {
   OASIS_ASSIGN_OR_RETURN(const int current_index, snapshot->IndexOf(current));
+  for (const NodeId id : snapshot->node_ids()) {
+    if (id < 0 || id >= static_cast<NodeId>(path_lengths.size())) {
+      return InvalidArgumentError("ChoosePdnTarget: node " + std::to_string(id) + " has no path length (" +
+                                  std::to_string(path_lengths.size()) + " given)");
+    }
+  }
   const Pose3 T_current = snapshot->mean(current_index);
   OASIS_ASSIGN_OR_RETURN(const CovarianceRecovery covariance, CovarianceRecovery::Create(snapshot));
   OASIS_ASSIGN_OR_RETURN(const Eigen::MatrixXd column, covariance.BlockColumn(current));  // Σ_{*,c}
@@ -65,9 +72,15 @@ StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const Informa
     if (!(saliency >= inputs.min_target_saliency)) continue;
     if (path_lengths[current] - path_lengths[target] < inputs.min_path_gap) continue;
     const Pose3 T_target = snapshot->mean(i);
-    const double distance = (T_target.translation - T_current.translation).norm();
 
-    // Joint covariance of (target, vehicle), then the vehicle travels to the target.
+    // The vehicle images the target's place from next to it: it stops short of the target by the
+    // baseline a registration needs (half a keyframe spacing, at least min_baseline).
+    const Eigen::Vector3d direction = T_target.translation - T_current.translation;
+    const double baseline = std::max(0.5 * inputs.odometry_step_length, inputs.min_baseline);
+    if (direction.norm() <= baseline) continue;  // already there: nothing to revisit
+    const Eigen::Vector3d stop = T_target.translation - direction.normalized() * baseline;
+
+    // Joint covariance of (target, vehicle), then the vehicle travels to its stop.
     OASIS_ASSIGN_OR_RETURN(const Matrix6d sigma_tt, covariance.Marginal(target));
     const int t = snapshot->tangent_offset(i);
     Eigen::MatrixXd joint(12, 12);
@@ -75,14 +88,9 @@ StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const Informa
     joint.topRightCorner<6, 6>() = column.block<6, 6>(t, 0);
     joint.bottomLeftCorner<6, 6>() = column.block<6, 6>(t, 0).transpose();
     joint.bottomRightCorner<6, 6>() = sigma_cc;
-    const Pose3 T_there = TravelStraight(T_current, T_target.translation, inputs, 6, &joint);
+    const Pose3 T_virtual = TravelStraight(T_current, stop, inputs, 6, &joint);
 
-    // One registration of the vehicle there with the target, at the predicted measurement. The
-    // vehicle images the target's place from the target's own position, so a zero baseline is
-    // avoided by offsetting the virtual pose by half the keyframe spacing along-track (the simulator
-    // tries no registration below a 0.2 m baseline).
-    Pose3 T_virtual = T_there;
-    T_virtual.translation.x() += 0.5 * inputs.odometry_step_length;
+    // One registration there with the target, at the predicted measurement.
     const StatusOr<CameraRegistrationMeasurement> predicted =
         CameraRegistrationFactor::Predict(T_target, T_virtual, inputs.T_v_c);
     if (!predicted.ok()) continue;
@@ -102,16 +110,16 @@ StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const Informa
     // Back to where exploration stopped, with and without the closure.
     Eigen::MatrixXd closed = posterior.bottomRightCorner<6, 6>();
     Eigen::MatrixXd open = joint.bottomRightCorner<6, 6>();
-    TravelStraight(T_there, T_current.translation, inputs, 0, &closed);
-    TravelStraight(T_there, T_current.translation, inputs, 0, &open);
+    TravelStraight(T_virtual, T_current.translation, inputs, 0, &closed);
+    TravelStraight(T_virtual, T_current.translation, inputs, 0, &open);
     const double u_closure = Utility(Matrix6d(closed), UtilityCriterion::kDeterminant);
     const double u_open = Utility(Matrix6d(open), UtilityCriterion::kDeterminant);
     const StatusOr<double> p_link = link_model.LinkProbabilityFromMean(saliency, saliency);
     if (!p_link.ok() || !std::isfinite(u_closure) || !std::isfinite(u_open)) continue;
     const double expected = *p_link * u_closure + (1.0 - *p_link) * u_open;
-    const double ratio = (u_now - expected) / std::max(2.0 * distance, 1e-3);
+    const double ratio = (u_now - expected) / (2.0 * (stop - T_current.translation).norm());
     if (ratio > 0.0 && (!best || ratio > best->ratio)) {
-      best = PdnChoice{target, T_target.translation, ratio, expected};
+      best = PdnChoice{target, stop, ratio, expected};
     }
   }
   return best;

@@ -13,8 +13,6 @@ namespace {
 
 // The prior anchoring the first keyframe: 1 mm and 1 mrad.
 constexpr double kStartSigma = 1e-3;
-// Links are proposed only between keyframes whose estimates are at least this far apart, metres.
-constexpr double kMinimumLinkBaseline = 0.2;
 
 template <int N>
 Eigen::Matrix<double, N, N> InformationOf(const Eigen::Matrix<double, N, 1>& sigmas) {
@@ -39,6 +37,10 @@ SlamSession::SlamSession(const Scenario& scenario, const Pose3& T_v_c, const Pos
 }
 
 Status SlamSession::AddKeyframe(NodeId id, const KeyframeMeasurement& measurement) {
+  if (id != latest_ + 1) {
+    return InvalidArgumentError("keyframe ids must go 0, 1, 2, ...: expected " + std::to_string(latest_ + 1) +
+                                ", got " + std::to_string(id));
+  }
   NodeMetadata metadata;
   metadata.time = measurement.time;
   metadata.local_saliency = std::clamp(measurement.saliency, 0.0, 1.0);
@@ -47,7 +49,8 @@ Status SlamSession::AddKeyframe(NodeId id, const KeyframeMeasurement& measuremen
     OASIS_RETURN_IF_ERROR(
         graph_.AddPrior(id, start_, Matrix6d::Identity() / (kStartSigma * kStartSigma)).status());
   } else {
-    const Pose3 guess = Estimate(latest_) * measurement.odometry;
+    OASIS_ASSIGN_OR_RETURN(const Pose3 previous, Estimate(latest_));
+    const Pose3 guess = previous * measurement.odometry;
     OASIS_RETURN_IF_ERROR(graph_.AddNode(id, guess, metadata));
     // Variance grows with distance: a step of s metres has Δd/s times the per-step information.
     const double scale = scenario_.keyframe_spacing / std::max(measurement.step_length, 1e-3);
@@ -66,15 +69,23 @@ Status SlamSession::AddKeyframe(NodeId id, const KeyframeMeasurement& measuremen
   return Status::Ok();
 }
 
-std::vector<NodeId> SlamSession::ProposeLinks(NodeId current,
-                                              const std::vector<double>& path_lengths) const {
-  const Eigen::Vector2d here = InPlane(scenario_, Estimate(current).translation);
+StatusOr<std::vector<NodeId>> SlamSession::ProposeLinks(NodeId current,
+                                                        const std::vector<double>& path_lengths) const {
+  if (current < 0 || current > latest_ || static_cast<NodeId>(path_lengths.size()) <= current) {
+    return InvalidArgumentError("ProposeLinks: keyframe " + std::to_string(current) + " with " +
+                                std::to_string(path_lengths.size()) + " path lengths and " +
+                                std::to_string(latest_ + 1) + " keyframes");
+  }
+  OASIS_ASSIGN_OR_RETURN(const Pose3 T_current, Estimate(current));
+  const Eigen::Vector2d here = InPlane(scenario_, T_current.translation);
   std::vector<std::pair<double, NodeId>> overlapping;
   for (NodeId id = 0; id < current; ++id) {
     if (path_lengths[current] - path_lengths[id] < 2.0 * scenario_.footprint) continue;
-    const double distance = (InPlane(scenario_, Estimate(id).translation) - here).norm();
-    // Near-coincident estimates give an ill-defined bearing: not proposed (kMinimumLinkBaseline).
-    if (distance < scenario_.footprint && distance >= kMinimumLinkBaseline) overlapping.emplace_back(distance, id);
+    OASIS_ASSIGN_OR_RETURN(const Pose3 T_id, Estimate(id));
+    const double distance = (InPlane(scenario_, T_id.translation) - here).norm();
+    if (distance < scenario_.footprint && distance >= kMinimumRegistrationBaseline) {
+      overlapping.emplace_back(distance, id);
+    }
   }
   // The most textured overlapping images first (nearest first among equals): the ones worth the
   // effort of a registration, as the planner's link proposals assume.
@@ -120,9 +131,6 @@ StatusOr<double> SlamSession::Uncertainty(NodeId id) {
   return Utility(marginal, UtilityCriterion::kDeterminant);
 }
 
-Pose3 SlamSession::Estimate(NodeId id) const {
-  const StatusOr<Pose3> estimate = graph_.Estimate(id);
-  return estimate.ok() ? *estimate : Pose3();
-}
+StatusOr<Pose3> SlamSession::Estimate(NodeId id) const { return graph_.Estimate(id); }
 
 }  // namespace oasis::survey

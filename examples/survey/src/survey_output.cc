@@ -8,8 +8,6 @@
 #include "oasis/core/atomic_file.h"
 
 namespace oasis::survey {
-namespace {
-
 double Median(std::vector<double> values) {
   values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
                values.end());
@@ -18,8 +16,6 @@ double Median(std::vector<double> values) {
   const size_t n = values.size();
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
-
-}  // namespace
 
 void WriteSummaryFields(const SurveySummary& summary, JsonWriter* json) {
   json->Key("path_length_m").Double(summary.path_length_m);
@@ -86,6 +82,7 @@ std::string SummaryJson(const SurveyResult& result) {
     json.Key("candidates_propagated").Int(e.candidates_propagated);
     json.Key("candidates_processed").Int(e.candidates_processed);
     json.Key("iterations").Int(e.iterations);
+    json.Key("timed_out").Bool(e.timed_out);
     json.Key("total_seconds").Double(e.total_seconds);
     json.Key("seconds_to_best").Double(e.seconds_to_best);
     json.Key("action").String(e.action);

@@ -21,9 +21,6 @@
 namespace oasis::survey {
 namespace {
 
-// Registrations need a baseline: below this (metres, true) the 5-DOF bearing is ill-defined (near
-// pure rotation) and the image pair is not tried.
-constexpr double kMinimumBaseline = 0.2;
 // The planner samples the chart grown by this margin, metres (our choice).
 constexpr double kRegionMargin = 1.0;
 // A runaway guard: a survey stops with an error after this many times the policy's keyframes.
@@ -43,7 +40,7 @@ std::string Number(double value) {
   return out.str();
 }
 
-// Roll and pitch of R_w_v (ZYX Euler angles, docs/conventions.md).
+// Roll and pitch of R_w_v (ZYX Euler angles, as AttitudeFactor measures them).
 void RollPitch(const Eigen::Quaterniond& rotation, double* roll, double* pitch) {
   const Eigen::Matrix3d R = rotation.toRotationMatrix();
   *pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
@@ -81,13 +78,14 @@ class SurveySimulator::Impl {
   Status SetUpPlugin();
   // One keyframe toward `target` (estimate frame); false when the step is too short to take.
   StatusOr<bool> StepTo(const Eigen::Vector3d& target, Mode mode);
-  Status AttemptRegistrations(NodeId id);
+  // The registrations SLAM tries for the newest keyframe (of true saliency `true_saliency`).
+  Status AttemptRegistrations(NodeId id, double true_saliency);
   // The strategy's decision at the current exploring keyframe; may fill route_.
   Status Decide();
   Status PlanProposed(NodeId current);
   Status PlanPdn(NodeId current, double uncertainty);
   void StartRevisit(std::vector<Eigen::Vector3d> waypoints, double planned_length);
-  Eigen::Vector3d NextRoutePoint();
+  StatusOr<Eigen::Vector3d> NextRoutePoint();
   void ResolvePendingEvents();
   Status FitFinalSaliency();
   double Gaussian(double sigma) { return sigma * normal_(rng_); }
@@ -117,7 +115,8 @@ class SurveySimulator::Impl {
   double time_ = 0.0;
   double policy_s_ = 0.0;              // arc length reached on the nominal policy
   double last_decision_s_ = -1.0;
-  double exploration_since_event_ = 0.0;
+  double exploration_since_event_ = 0.0;    // since the last planning event (proposed)
+  double exploration_since_revisit_ = 0.0;  // since the last revisit ended (PDN)
   int next_trackline_end_ = 0;         // the first trackline whose end is not yet handled
   bool at_trackline_end_ = false;
   std::deque<Eigen::Vector3d> route_;  // a revisit in progress
@@ -187,7 +186,7 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
   KeyframeMeasurement measurement;
   if (!first) {
     const NodeId previous = static_cast<NodeId>(true_poses_.size()) - 1;
-    const Pose3 T_estimate = slam_.Estimate(previous);
+    OASIS_ASSIGN_OR_RETURN(const Pose3 T_estimate, slam_.Estimate(previous));
     const Pose3 T_command(target, world_.NominalRotation());
     measurement.odometry = T_estimate.Inverse() * T_command;
     measurement.step_length = (target - T_estimate.translation).norm();
@@ -221,7 +220,7 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
   true_poses_.push_back(T_true_);
   path_lengths_.push_back(path_length_);
 
-  const Status registered = AttemptRegistrations(id);
+  const Status registered = AttemptRegistrations(id, true_saliency);
   if (!registered.ok()) return registered.WithContext("keyframe " + std::to_string(id));
   const StatusOr<double> uncertainty = slam_.Uncertainty(id);
   if (!uncertainty.ok()) return uncertainty.status().WithContext("keyframe " + std::to_string(id));
@@ -232,7 +231,8 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
   record.path_length = path_length_;
   record.mode = mode;
   record.true_position = T_true_.translation;
-  record.online_estimate = slam_.Estimate(id).translation;
+  OASIS_ASSIGN_OR_RETURN(const Pose3 online, slam_.Estimate(id));
+  record.online_estimate = online.translation;
   record.measured_saliency = measurement.saliency;
   record.true_saliency = true_saliency;
   record.uncertainty = *uncertainty;
@@ -240,15 +240,15 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
   return true;
 }
 
-Status SurveySimulator::Impl::AttemptRegistrations(NodeId id) {
+Status SurveySimulator::Impl::AttemptRegistrations(NodeId id, double true_saliency) {
   bool closed = false;
-  for (const NodeId target : slam_.ProposeLinks(id, path_lengths_)) {
+  OASIS_ASSIGN_OR_RETURN(const std::vector<NodeId> targets, slam_.ProposeLinks(id, path_lengths_));
+  for (const NodeId target : targets) {
     const Pose3& T_target = true_poses_[target];
     const double baseline = (T_target.translation - T_true_.translation).norm();
     const KeyframeRecord& target_record = result_.keyframes[target];
-    const Eigen::Vector2d chart = world_.ChartOf(T_true_.translation);
-    const double true_saliency = world_.TrueSaliency(chart.x(), chart.y());
-    const bool overlap = world_.Overlap(T_target.translation, T_true_.translation) && baseline >= kMinimumBaseline;
+    const bool overlap = world_.Overlap(T_target.translation, T_true_.translation) &&
+                         baseline >= kMinimumRegistrationBaseline;
     const double p = overlap ? world_.RegistrationProbability(target_record.true_saliency, true_saliency) : 0.0;
     const bool success = uniform_(rng_) < p;
     result_.registrations.push_back({target, id, success});
@@ -280,11 +280,13 @@ void SurveySimulator::Impl::StartRevisit(std::vector<Eigen::Vector3d> waypoints,
   const NodeId current = static_cast<NodeId>(true_poses_.size()) - 1;
   result_.revisits.push_back({current, result_.keyframes.back().uncertainty, planned_length});
   route_.assign(waypoints.begin(), waypoints.end());
+  exploration_since_revisit_ = 0.0;
 }
 
-Eigen::Vector3d SurveySimulator::Impl::NextRoutePoint() {
+StatusOr<Eigen::Vector3d> SurveySimulator::Impl::NextRoutePoint() {
   // Δd along the route from the current estimate, consuming the waypoints passed.
-  Eigen::Vector3d point = slam_.Estimate(static_cast<NodeId>(true_poses_.size()) - 1).translation;
+  OASIS_ASSIGN_OR_RETURN(const Pose3 current, slam_.Estimate(static_cast<NodeId>(true_poses_.size()) - 1));
+  Eigen::Vector3d point = current.translation;
   double remaining = scenario_.keyframe_spacing;
   while (remaining > 1e-9 && !route_.empty()) {
     const double distance = (route_.front() - point).norm();
@@ -320,7 +322,7 @@ Status SurveySimulator::Impl::Decide() {
     case Strategy::kPdn: {
       const double uncertainty = result_.keyframes.back().uncertainty;
       if (!survey_left || uncertainty <= scenario_.threshold) return Status::Ok();
-      if (!result_.revisits.empty() && exploration_since_event_ < scenario_.plan_every) return Status::Ok();
+      if (!result_.revisits.empty() && exploration_since_revisit_ < scenario_.plan_every) return Status::Ok();
       return PlanPdn(current, uncertainty);
     }
     case Strategy::kProposed:
@@ -341,16 +343,16 @@ Status SurveySimulator::Impl::PlanPdn(NodeId current, double uncertainty) {
   inputs.odometry_step_length = scenario_.keyframe_spacing;
   inputs.registration_information = slam_.registration_information();
   inputs.min_path_gap = 2.0 * scenario_.footprint;
+  inputs.min_baseline = kMinimumRegistrationBaseline;
   inputs.depth_sigma = scenario_.depth_sigma;
   inputs.attitude_sigma = scenario_.attitude_sigma;
   OASIS_ASSIGN_OR_RETURN(const std::optional<PdnChoice> choice,
                          ChoosePdnTarget(snapshot, current, path_lengths_, pdn_link_model_, inputs));
-  exploration_since_event_ = 0.0;
   VLOG(1) << "PDN at keyframe " << current << ": U " << uncertainty
           << (choice ? " -> target " + std::to_string(choice->target) : std::string(" -> no target"));
   if (!choice) return Status::Ok();
-  const Eigen::Vector3d here = slam_.Estimate(current).translation;
-  StartRevisit({choice->position, here}, 2.0 * (choice->position - here).norm());
+  OASIS_ASSIGN_OR_RETURN(const Pose3 here, slam_.Estimate(current));
+  StartRevisit({choice->position, here.translation}, 2.0 * (choice->position - here.translation).norm());
   return Status::Ok();
 }
 
@@ -387,6 +389,7 @@ Status SurveySimulator::Impl::PlanProposed(NodeId current) {
   event.candidates_propagated = plan->stats.candidates_propagated;
   event.candidates_processed = plan->stats.candidates_processed;
   event.iterations = plan->stats.iterations;
+  event.timed_out = plan->status == PlannerStatus::kTimeout;
   event.total_seconds = plan->stats.total_seconds;
   event.seconds_to_best = plan->stats.seconds_to_best;
   event.action = ToString(plan->action);
@@ -453,7 +456,8 @@ StatusOr<SurveyResult> SurveySimulator::Impl::Run(const ProgressCallback& progre
   (void)started;
   while (true) {
     if (!route_.empty()) {
-      OASIS_ASSIGN_OR_RETURN(const bool stepped, StepTo(NextRoutePoint(), Mode::kRevisit));
+      OASIS_ASSIGN_OR_RETURN(const Eigen::Vector3d next, NextRoutePoint());
+      OASIS_ASSIGN_OR_RETURN(const bool stepped, StepTo(next, Mode::kRevisit));
       (void)stepped;
     } else {
       at_trackline_end_ = next_trackline_end_ < policy_.num_tracklines() &&
@@ -467,17 +471,25 @@ StatusOr<SurveyResult> SurveySimulator::Impl::Run(const ProgressCallback& progre
       if (next_trackline_end_ < policy_.num_tracklines()) {
         s_next = std::min(s_next, policy_.TracklineEnd(next_trackline_end_));
       }
+      // … and at the end of a pending plan's look-ahead, where its outcome is measured.
+      for (const PendingEvent& pending : pending_) {
+        if (pending.policy_end > policy_s_ + 1e-9) s_next = std::min(s_next, pending.policy_end);
+      }
       s_next = std::min(s_next, policy_.length());
       OASIS_ASSIGN_OR_RETURN(const bool stepped, StepTo(policy_.PointAt(s_next), Mode::kExplore));
       (void)stepped;
       exploration_since_event_ += s_next - policy_s_;
+      exploration_since_revisit_ += s_next - policy_s_;
       policy_s_ = s_next;
       ResolvePendingEvents();
     }
     if (progress) progress(policy_s_ / policy_.length(), static_cast<int>(result_.keyframes.size()));
   }
   OASIS_RETURN_IF_ERROR(slam_.Optimize());
-  for (KeyframeRecord& record : result_.keyframes) record.final_estimate = slam_.Estimate(record.id).translation;
+  for (KeyframeRecord& record : result_.keyframes) {
+    OASIS_ASSIGN_OR_RETURN(const Pose3 final_estimate, slam_.Estimate(record.id));
+    record.final_estimate = final_estimate.translation;
+  }
   OASIS_RETURN_IF_ERROR(FitFinalSaliency());
   if (plugin_ != nullptr) OASIS_RETURN_IF_ERROR(host_.StopAll());
   result_.wall_seconds =

@@ -59,18 +59,6 @@ Pose3 World::CameraExtrinsic() const {
                                                                         : CameraMount::kForward);
 }
 
-SurveyRegion World::Region(double margin) const {
-  SurveyRegion region;
-  const double u0 = -margin, v0 = -margin;
-  region.length_u = scenario_.length_u + 2.0 * margin;
-  region.length_v = scenario_.length_v + 2.0 * margin;
-  region.origin = PositionAt(u0, v0);
-  // The directions in which chart u and v grow.
-  region.axis_u = (PositionAt(1.0, 0.0) - PositionAt(0.0, 0.0)).normalized();
-  region.axis_v = (PositionAt(0.0, 1.0) - PositionAt(0.0, 0.0)).normalized();
-  return region;
-}
-
 double World::TrueSaliency(double u, double v) const {
   for (auto it = scenario_.patches.rbegin(); it != scenario_.patches.rend(); ++it) {
     if (u >= it->u_min && u <= it->u_max && v >= it->v_min && v <= it->v_max) return it->saliency;

@@ -25,8 +25,8 @@ class NominalPolicy {
 
   // The position at arc length s, clamped to [0, length()].
   Eigen::Vector3d PointAt(double s) const;
-  // The policy's corners strictly after s up to and including s_end (the path between them is
-  // straight), then the point at s_end.
+  // The policy's corners strictly between s and s_end, then the point at s_end: the waypoints of
+  // the policy from s to s_end (straight between them).
   std::vector<Eigen::Vector3d> PathBetween(double s, double s_end) const;
 
  private:

@@ -9,8 +9,9 @@
 // covariance after going straight to t (odometry), registering with t there (one 5-DOF
 // registration, Woodbury update of the joint covariance of t and the vehicle), and coming
 // straight back — each way in keyframe steps of odometry with the depth and roll/pitch
-// measurements every keyframe has. Every keyframe is a candidate target; the best ratio wins, if
-// positive.
+// measurements every keyframe has. Candidate targets: the keyframes other than the current one,
+// not fixed, of measured S_L ≥ min_target_saliency and at least min_path_gap of path back; the best
+// ratio wins, if positive.
 #pragma once
 
 #include <memory>
@@ -31,17 +32,20 @@ struct PdnInputs {
   double attitude_sigma = 0.002; // radians, > 0: roll and pitch measured at every keyframe
   double min_target_saliency = 0.5;  // "salient" keyframes: measured S_L at least this
   double min_path_gap = 0.0;         // targets at least this far back along the path, metres
+  double min_baseline = 0.2;         // metres between the target and the registering pose
 };
 
 struct PdnChoice {
   NodeId target = 0;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // the target's estimated position
+  // Where to go: next to the target's estimated position, min_baseline short of it on the way.
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double ratio = 0.0;
   double expected_uncertainty = 0.0;  // E[U_back]
 };
 
-// The best target, or nullopt when no target reduces the expected uncertainty. Errors from the
-// covariance recovery (a snapshot without gauge, an unknown current node).
+// The best target, or nullopt when no target reduces the expected uncertainty. path_lengths[id]
+// is the path travelled when keyframe id was taken (InvalidArgument when a snapshot node has
+// none). Errors from the covariance recovery (a snapshot without gauge, an unknown current node).
 StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const InformationSnapshot> snapshot,
                                                    NodeId current, const std::vector<double>& path_lengths,
                                                    const LinkModel& link_model, const PdnInputs& inputs);

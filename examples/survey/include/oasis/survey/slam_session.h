@@ -14,6 +14,11 @@
 
 namespace oasis::survey {
 
+// Registrations need a baseline: keyframes closer than this (metres) are not tried (the 5-DOF
+// bearing is ill-defined near pure rotation), by the SLAM estimate when proposing and by the
+// truth when simulating the attempt.
+inline constexpr double kMinimumRegistrationBaseline = 0.2;
+
 struct KeyframeMeasurement {
   Pose3 odometry;             // T_previous_new as dead reckoning measured it (ignored for the first)
   double step_length = 0.0;   // metres travelled since the previous keyframe
@@ -28,12 +33,14 @@ class SlamSession {
   // The first keyframe is anchored by a prior at `start` (the vehicle knows where it starts).
   SlamSession(const Scenario& scenario, const Pose3& T_v_c, const Pose3& start);
 
-  // Adds keyframe `id` (ids increase by one from 0) with an initial estimate from dead reckoning.
+  // Adds keyframe `id` with an initial estimate from dead reckoning. Ids go 0, 1, 2, …
+  // (InvalidArgument otherwise): they index the simulator's per-keyframe records.
   Status AddKeyframe(NodeId id, const KeyframeMeasurement& measurement);
   // The past keyframes SLAM proposes to register the newest one with: those whose estimated
   // camera footprint overlaps (in the survey plane), at least 2·footprint of path back, the most
   // salient (by measured S_L) first, at most links_per_keyframe of them.
-  std::vector<NodeId> ProposeLinks(NodeId current, const std::vector<double>& path_lengths) const;
+  // path_lengths[id]: metres travelled when keyframe id was taken (InvalidArgument if too short).
+  StatusOr<std::vector<NodeId>> ProposeLinks(NodeId current, const std::vector<double>& path_lengths) const;
   Status AddRegistration(NodeId target, NodeId current,
                          const CameraRegistrationMeasurement& measurement);
   // Re-optimizes the graph from the current estimate.
@@ -44,7 +51,8 @@ class SlamSession {
   // U = det(Σ)^(1/6) of keyframe `id` (m-rad), from the current snapshot.
   StatusOr<double> Uncertainty(NodeId id);
 
-  Pose3 Estimate(NodeId id) const;
+  // NotFound naming an unknown keyframe.
+  StatusOr<Pose3> Estimate(NodeId id) const;
   const PoseGraph& graph() const { return graph_; }
   const Eigen::Matrix<double, 5, 5>& registration_information() const { return registration_information_; }
   const Matrix6d& odometry_information() const { return odometry_information_; }

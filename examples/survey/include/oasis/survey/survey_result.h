@@ -47,6 +47,7 @@ struct PlanningEventRecord {
   long candidates_propagated = 0;
   long candidates_processed = 0;
   int iterations = 0;                // RRG sampling iterations
+  bool timed_out = false;            // the time cap ended the event (not the iteration budget)
   double total_seconds = 0.0;
   double seconds_to_best = 0.0;
   std::string action;                // "explore" | "revisit"

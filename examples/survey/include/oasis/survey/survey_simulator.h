@@ -2,7 +2,8 @@
 // nominal policy (boustrophedon tracklines) and the revisits its strategy decides on, stepping one
 // keyframe (Δd) at a time. Each step:
 //   1. the vehicle is commanded toward the next point of its route, as its SLAM estimate sees it;
-//      it really moves by that command perturbed by odometry noise (drift in x, y and heading);
+//      it really moves by that command perturbed by odometry noise in all six degrees of freedom
+//      (depth, roll and pitch are then held by their sensors; x, y and heading drift);
 //   2. depth, roll and pitch are measured around the truth; the keyframe image's local saliency
 //      is the true map's value plus noise;
 //   3. SLAM (SlamSession) adds the keyframe, proposes registrations with overlapping past
@@ -14,8 +15,9 @@
 //   open-loop  never revisits;
 //   det        at the end of every det_every-th trackline, goes back along it to its start and
 //              returns along it;
-//   pdn        when U > U_upper (and at least plan_every metres of exploration since its last
-//              revisit), goes straight to the best PDN target (pdn_planner.h) and straight back;
+//   pdn        at every exploring keyframe where U > U_upper (and at least plan_every metres of
+//              exploration after its last revisit), goes straight to the best PDN target
+//              (pdn_planner.h), if any, and straight back;
 //   proposed   at every trackline end and every plan_every metres, hands the snapshot to the
 //              active SLAM plugin through a PluginHost (as an embedding robot does) and asks it to
 //              Plan; follows its revisit path when it chooses one.

@@ -30,8 +30,6 @@ class World {
   Eigen::Quaterniond NominalRotation() const;
   // T_v_c: the camera looks down (seafloor) or forward at the hull.
   Pose3 CameraExtrinsic() const;
-  // The area the planner may sample: the chart box grown by `margin`, in the vehicle's plane.
-  SurveyRegion Region(double margin) const;
   // How the tracklines lie for the saliency GP's metric (docs: SurveyPlane).
   SurveyPlane GpSurveyPlane() const;
   // Pictures show the survey as seen by the camera: the seafloor from above (world x, y) or the
