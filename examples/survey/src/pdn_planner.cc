@@ -73,14 +73,17 @@ StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const Informa
     if (path_lengths[current] - path_lengths[target] < inputs.min_path_gap) continue;
     const Pose3 T_target = snapshot->mean(i);
 
-    // The vehicle images the target's place from next to it: it stops short of the target by the
-    // baseline a registration needs (half a keyframe spacing, at least min_baseline).
+    // The vehicle goes to the target's place. The registration is modelled from a pose the
+    // baseline a registration needs (half a keyframe spacing, at least min_baseline) beyond it,
+    // along the way: the images it takes over the target's place register with the target's
+    // neighbourhood, never with a coincident pose.
     const Eigen::Vector3d direction = T_target.translation - T_current.translation;
+    const double distance = direction.norm();
     const double baseline = std::max(0.5 * inputs.odometry_step_length, inputs.min_baseline);
-    if (direction.norm() <= baseline) continue;  // already there: nothing to revisit
-    const Eigen::Vector3d stop = T_target.translation - direction.normalized() * baseline;
+    if (distance <= baseline) continue;  // already there: nothing to revisit
+    const Eigen::Vector3d register_at = T_target.translation + direction / distance * baseline;
 
-    // Joint covariance of (target, vehicle), then the vehicle travels to its stop.
+    // Joint covariance of (target, vehicle), then the vehicle travels there.
     OASIS_ASSIGN_OR_RETURN(const Matrix6d sigma_tt, covariance.Marginal(target));
     const int t = snapshot->tangent_offset(i);
     Eigen::MatrixXd joint(12, 12);
@@ -88,7 +91,7 @@ StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const Informa
     joint.topRightCorner<6, 6>() = column.block<6, 6>(t, 0);
     joint.bottomLeftCorner<6, 6>() = column.block<6, 6>(t, 0).transpose();
     joint.bottomRightCorner<6, 6>() = sigma_cc;
-    const Pose3 T_virtual = TravelStraight(T_current, stop, inputs, 6, &joint);
+    const Pose3 T_virtual = TravelStraight(T_current, register_at, inputs, 6, &joint);
 
     // One registration there with the target, at the predicted measurement.
     const StatusOr<CameraRegistrationMeasurement> predicted =
@@ -117,9 +120,9 @@ StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const Informa
     const StatusOr<double> p_link = link_model.LinkProbabilityFromMean(saliency, saliency);
     if (!p_link.ok() || !std::isfinite(u_closure) || !std::isfinite(u_open)) continue;
     const double expected = *p_link * u_closure + (1.0 - *p_link) * u_open;
-    const double ratio = (u_now - expected) / (2.0 * (stop - T_current.translation).norm());
+    const double ratio = (u_now - expected) / (2.0 * distance);
     if (ratio > 0.0 && (!best || ratio > best->ratio)) {
-      best = PdnChoice{target, stop, ratio, expected};
+      best = PdnChoice{target, T_target.translation, ratio, expected};
     }
   }
   return best;

@@ -37,8 +37,7 @@ struct PdnInputs {
 
 struct PdnChoice {
   NodeId target = 0;
-  // Where to go: next to the target's estimated position, min_baseline short of it on the way.
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // where to go: the target's estimated position
   double ratio = 0.0;
   double expected_uncertainty = 0.0;  // E[U_back]
 };
