@@ -24,7 +24,7 @@ KeyframeMeasurement Step(double length) {
 TEST(SlamSessionTest, KeyframeIdsMustCountFromZero) {
   const Scenario scenario = testing::ValueOrDie(BuiltinScenario("basin-band"));
   const World world(scenario);
-  SlamSession slam(scenario, world.CameraExtrinsic(), Pose3(world.PositionAt(0, 0), world.NominalRotation()));
+  SlamSession slam(world, Pose3(world.PositionAt(0, 0), world.NominalRotation()));
   const Status skipped = slam.AddKeyframe(3, Step(0.5));
   EXPECT_EQ(skipped.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(skipped.message().find("expected 0, got 3"), std::string::npos) << skipped.message();
@@ -34,12 +34,12 @@ TEST(SlamSessionTest, KeyframeIdsMustCountFromZero) {
   EXPECT_FALSE(slam.ProposeLinks(1, {0.0}).ok());  // one path length for two keyframes
   EXPECT_EQ(slam.Estimate(7).status().code(), StatusCode::kNotFound);
 
-  const auto snapshot = testing::ValueOrDie(slam.Snapshot());
+  const CovarianceRecovery* covariance = testing::ValueOrDie(slam.Covariance());
   PdnInputs inputs;
   inputs.T_v_c = world.CameraExtrinsic();
   inputs.odometry_information = slam.odometry_information();
   inputs.registration_information = slam.registration_information();
-  const auto choice = ChoosePdnTarget(snapshot, 1, {0.0}, LinkModel(), inputs);
+  const auto choice = ChoosePdnTarget(*covariance, 1, {0.0}, LinkModel(), inputs);
   EXPECT_EQ(choice.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(choice.status().message().find("node 1"), std::string::npos) << choice.status().message();
 }

@@ -47,9 +47,10 @@ Pose3 TravelStraight(const Pose3& T_from, const Eigen::Vector3d& to, const PdnIn
 
 }  // namespace
 
-StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const InformationSnapshot> snapshot,
+StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(const CovarianceRecovery& covariance,
                                                    NodeId current, const std::vector<double>& path_lengths,
                                                    const LinkModel& link_model, const PdnInputs& inputs) {
+  const std::shared_ptr<const InformationSnapshot>& snapshot = covariance.snapshot();
   OASIS_ASSIGN_OR_RETURN(const int current_index, snapshot->IndexOf(current));
   for (const NodeId id : snapshot->node_ids()) {
     if (id < 0 || id >= static_cast<NodeId>(path_lengths.size())) {
@@ -58,7 +59,6 @@ StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const Informa
     }
   }
   const Pose3 T_current = snapshot->mean(current_index);
-  OASIS_ASSIGN_OR_RETURN(const CovarianceRecovery covariance, CovarianceRecovery::Create(snapshot));
   OASIS_ASSIGN_OR_RETURN(const Eigen::MatrixXd column, covariance.BlockColumn(current));  // Σ_{*,c}
   const int c = snapshot->tangent_offset(current_index);
   const Matrix6d sigma_cc = column.block<6, 6>(c, 0);

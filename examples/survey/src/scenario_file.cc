@@ -11,6 +11,8 @@
 #include <system_error>
 #include <vector>
 
+#include "oasis/core/number_text.h"
+
 namespace oasis::survey {
 namespace {
 
@@ -153,19 +155,6 @@ class LineContext {
   const std::string& source_;
   int line_;
 };
-
-std::string Number(double value) {
-  char text[64];
-  const auto [end, error] = std::to_chars(text, text + sizeof(text), value);  // shortest round trip
-  if (error != std::errc()) return "nan";  // cannot happen with 64 characters
-  return std::string(text, end);
-}
-
-std::string NumberList(const double* values, size_t count) {
-  std::string text;
-  for (size_t i = 0; i < count; ++i) text += (i == 0 ? "" : ", ") + Number(values[i]);
-  return text;
-}
 
 }  // namespace
 
@@ -326,22 +315,22 @@ std::string FormatScenario(const Scenario& scenario) {
         out << "hull_tracklines = " << ToString(scenario.hull_tracklines) << "\n";
         break;
       case KeyType::kDouble:
-        out << key.key << " = " << Number(scenario.*key.real) << "\n";
+        out << key.key << " = " << ExactNumber(scenario.*key.real) << "\n";
         break;
       case KeyType::kInt:
         out << key.key << " = " << scenario.*key.integer << "\n";
         break;
       case KeyType::kOdometrySigma:
-        out << key.key << " = " << NumberList(scenario.odometry_sigma.data(), 6) << "\n";
+        out << key.key << " = " << ExactNumberList(scenario.odometry_sigma.data(), 6, ", ") << "\n";
         break;
       case KeyType::kRegistrationSigma:
-        out << key.key << " = " << NumberList(scenario.registration_sigma.data(), 3) << "\n";
+        out << key.key << " = " << ExactNumberList(scenario.registration_sigma.data(), 3, ", ") << "\n";
         break;
       case KeyType::kPatch:
         if (scenario.patches.empty()) out << "patches = none\n";
         for (const SaliencyPatch& p : scenario.patches) {
           const double values[5] = {p.u_min, p.v_min, p.u_max, p.v_max, p.saliency};
-          out << "patch = " << NumberList(values, 5) << "\n";
+          out << "patch = " << ExactNumberList(values, 5, ", ") << "\n";
         }
         break;
     }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "oasis/core/covariance_recovery.h"
 #include "oasis/factors/attitude_factor.h"
 #include "oasis/factors/depth_factor.h"
 #include "oasis/planning/path_evaluator.h"
@@ -19,19 +18,13 @@ Eigen::Matrix<double, N, N> InformationOf(const Eigen::Matrix<double, N, 1>& sig
   return sigmas.cwiseProduct(sigmas).cwiseInverse().asDiagonal();
 }
 
-// The plane the survey lies in: chart distance is distance in it (seafloor: x-y; hull: x-z).
-Eigen::Vector2d InPlane(const Scenario& scenario, const Eigen::Vector3d& p) {
-  return scenario.kind == SurveyKind::kSeafloor ? Eigen::Vector2d(p.x(), p.y())
-                                                : Eigen::Vector2d(p.x(), p.z());
-}
-
 }  // namespace
 
-SlamSession::SlamSession(const Scenario& scenario, const Pose3& T_v_c, const Pose3& start)
-    : scenario_(scenario), T_v_c_(T_v_c), start_(start) {
-  const auto& o = scenario.odometry_sigma;
+SlamSession::SlamSession(const World& world, const Pose3& start)
+    : world_(world), scenario_(world.scenario()), T_v_c_(world.CameraExtrinsic()), start_(start) {
+  const auto& o = scenario_.odometry_sigma;
   odometry_information_ = InformationOf<6>((Vector6d() << o[0], o[1], o[2], o[3], o[4], o[5]).finished());
-  const auto& r = scenario.registration_sigma;
+  const auto& r = scenario_.registration_sigma;
   registration_information_ =
       InformationOf<5>((Eigen::Matrix<double, 5, 1>() << r[0], r[1], r[2], r[2], r[2]).finished());
 }
@@ -77,12 +70,13 @@ StatusOr<std::vector<NodeId>> SlamSession::ProposeLinks(NodeId current,
                                 std::to_string(latest_ + 1) + " keyframes");
   }
   OASIS_ASSIGN_OR_RETURN(const Pose3 T_current, Estimate(current));
-  const Eigen::Vector2d here = InPlane(scenario_, T_current.translation);
+  // Footprints overlap by distance in the survey plane (the picture plane: World::MapOf).
+  const Eigen::Vector2d here = world_.MapOf(T_current.translation);
   std::vector<std::pair<double, NodeId>> overlapping;
   for (NodeId id = 0; id < current; ++id) {
     if (path_lengths[current] - path_lengths[id] < 2.0 * scenario_.footprint) continue;
     OASIS_ASSIGN_OR_RETURN(const Pose3 T_id, Estimate(id));
-    const double distance = (InPlane(scenario_, T_id.translation) - here).norm();
+    const double distance = (world_.MapOf(T_id.translation) - here).norm();
     if (distance < scenario_.footprint && distance >= kMinimumRegistrationBaseline) {
       overlapping.emplace_back(distance, id);
     }
@@ -120,14 +114,23 @@ StatusOr<std::shared_ptr<const InformationSnapshot>> SlamSession::Snapshot() {
   if (snapshot_ == nullptr || snapshot_revision_ != graph_.revision()) {
     OASIS_ASSIGN_OR_RETURN(snapshot_, graph_.TakeSnapshot());
     snapshot_revision_ = graph_.revision();
+    covariance_.reset();
   }
   return snapshot_;
 }
 
-StatusOr<double> SlamSession::Uncertainty(NodeId id) {
+StatusOr<const CovarianceRecovery*> SlamSession::Covariance() {
   OASIS_ASSIGN_OR_RETURN(std::shared_ptr<const InformationSnapshot> snapshot, Snapshot());
-  OASIS_ASSIGN_OR_RETURN(const CovarianceRecovery covariance, CovarianceRecovery::Create(snapshot));
-  OASIS_ASSIGN_OR_RETURN(const Matrix6d marginal, covariance.Marginal(id));
+  if (covariance_ == nullptr) {
+    OASIS_ASSIGN_OR_RETURN(CovarianceRecovery covariance, CovarianceRecovery::Create(snapshot));
+    covariance_ = std::make_unique<CovarianceRecovery>(std::move(covariance));
+  }
+  return covariance_.get();
+}
+
+StatusOr<double> SlamSession::Uncertainty(NodeId id) {
+  OASIS_ASSIGN_OR_RETURN(const CovarianceRecovery* covariance, Covariance());
+  OASIS_ASSIGN_OR_RETURN(const Matrix6d marginal, covariance->Marginal(id));
   return Utility(marginal, UtilityCriterion::kDeterminant);
 }
 

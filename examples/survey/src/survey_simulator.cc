@@ -5,10 +5,10 @@
 #include <cmath>
 #include <deque>
 #include <random>
-#include <sstream>
 
 #include <glog/logging.h>
 
+#include "oasis/core/number_text.h"
 #include "oasis/core/so3.h"
 #include "oasis/planning/link_model.h"
 #include "oasis/planning/saliency_gp_fit.h"
@@ -25,20 +25,6 @@ namespace {
 constexpr double kRegionMargin = 1.0;
 // A runaway guard: a survey stops with an error after this many times the policy's keyframes.
 constexpr int kMaxKeyframeFactor = 20;
-
-std::string Join(const std::array<double, 6>& values) {
-  std::ostringstream out;
-  out.precision(17);
-  for (size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
-  return out.str();
-}
-
-std::string Number(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
 
 // Roll and pitch of R_w_v (ZYX Euler angles, as AttitudeFactor measures them).
 void RollPitch(const Eigen::Quaterniond& rotation, double* roll, double* pitch) {
@@ -68,7 +54,7 @@ class SurveySimulator::Impl {
         rng_(seed),
         T_v_c_(world_.CameraExtrinsic()),
         T_true_(world_.PositionAt(0.0, 0.0), world_.NominalRotation()),
-        slam_(scenario_, T_v_c_, T_true_) {}
+        slam_(world_, T_true_) {}
 
   StatusOr<SurveyResult> Run(const ProgressCallback& progress);
   const World& world() const { return world_; }
@@ -140,36 +126,36 @@ Status SurveySimulator::Impl::SetUpPlugin() {
   const Eigen::Vector2d a(R_w_s.col(0).dot(corner_a), R_w_s.col(1).dot(corner_a));
   const Eigen::Vector2d b(R_w_s.col(0).dot(corner_b), R_w_s.col(1).dot(corner_b));
   const Eigen::Vector2d low = a.cwiseMin(b), size = (a - b).cwiseAbs();
-  const std::string region = Number(low.x()) + "," + Number(low.y()) + "," + Number(size.x()) + "," + Number(size.y());
+  const double box[4] = {low.x(), low.y(), size.x(), size.y()};
+  const std::string region = ExactNumberList(box, 4, ",");
   const char* plane_name = plane == SurveyPlane::kHorizontal ? "horizontal"
                            : plane == SurveyPlane::kVertical ? "vertical"
                                                              : "vertical_lanes";
   PluginConfig config;
   const std::vector<std::pair<std::string, std::string>> values = {
-      {"alpha", Number(s.alpha)},
-      {"threshold", Number(s.threshold)},
-      {"d_upper", Number(s.d_upper)},
+      {"alpha", ExactNumber(s.alpha)},
+      {"threshold", ExactNumber(s.threshold)},
+      {"d_upper", ExactNumber(s.d_upper)},
       {"beta", std::to_string(s.beta)},
-      {"max_edge", Number(s.max_edge)},
-      {"near_radius", Number(s.near_radius)},
-      {"spacing", Number(s.keyframe_spacing)},
+      {"max_edge", ExactNumber(s.max_edge)},
+      {"near_radius", ExactNumber(s.near_radius)},
+      {"spacing", ExactNumber(s.keyframe_spacing)},
       {"links", std::to_string(s.links_per_keyframe)},
-      {"min_link_probability", Number(s.min_link_probability)},
+      {"min_link_probability", ExactNumber(s.min_link_probability)},
       {"seed", std::to_string(seed_)},
-      {"budget_ms", Number(s.budget_ms)},
+      {"budget_ms", ExactNumber(s.budget_ms)},
       {"iterations", std::to_string(s.iterations)},
-      {"keyframe_spacing", Number(s.keyframe_spacing)},
-      {"trackline_spacing", Number(s.trackline_spacing)},
+      {"keyframe_spacing", ExactNumber(s.keyframe_spacing)},
+      {"trackline_spacing", ExactNumber(s.trackline_spacing)},
       {"survey_plane", plane_name},
       {"fit_gp_every", std::to_string(s.gp_refit_every)},
-      {"footprint", Number(s.footprint)},
+      {"footprint", ExactNumber(s.footprint)},
       // SLAM tries no registration within 2·footprint of path back (SlamSession::ProposeLinks).
-      {"min_link_age", Number(2.0 * s.footprint / s.speed)},
-      {"odometry_sigma", Join(s.odometry_sigma)},
-      {"registration_sigma", Number(s.registration_sigma[0]) + "," + Number(s.registration_sigma[1]) +
-                                 "," + Number(s.registration_sigma[2])},
-      {"depth_sigma", Number(s.depth_sigma)},
-      {"attitude_sigma", Number(s.attitude_sigma)},
+      {"min_link_age", ExactNumber(2.0 * s.footprint / s.speed)},
+      {"odometry_sigma", ExactNumberList(s.odometry_sigma.data(), 6, ",")},
+      {"registration_sigma", ExactNumberList(s.registration_sigma.data(), 3, ",")},
+      {"depth_sigma", ExactNumber(s.depth_sigma)},
+      {"attitude_sigma", ExactNumber(s.attitude_sigma)},
       {"camera", seafloor ? "down" : "forward"},
       {"region", region},
   };
@@ -336,7 +322,7 @@ Status SurveySimulator::Impl::Decide() {
 }
 
 Status SurveySimulator::Impl::PlanPdn(NodeId current, double uncertainty) {
-  OASIS_ASSIGN_OR_RETURN(std::shared_ptr<const InformationSnapshot> snapshot, slam_.Snapshot());
+  OASIS_ASSIGN_OR_RETURN(const CovarianceRecovery* covariance, slam_.Covariance());
   PdnInputs inputs;
   inputs.T_v_c = T_v_c_;
   inputs.odometry_information = slam_.odometry_information();
@@ -347,7 +333,7 @@ Status SurveySimulator::Impl::PlanPdn(NodeId current, double uncertainty) {
   inputs.depth_sigma = scenario_.depth_sigma;
   inputs.attitude_sigma = scenario_.attitude_sigma;
   OASIS_ASSIGN_OR_RETURN(const std::optional<PdnChoice> choice,
-                         ChoosePdnTarget(snapshot, current, path_lengths_, pdn_link_model_, inputs));
+                         ChoosePdnTarget(*covariance, current, path_lengths_, pdn_link_model_, inputs));
   VLOG(1) << "PDN at keyframe " << current << ": U " << uncertainty
           << (choice ? " -> target " + std::to_string(choice->target) : std::string(" -> no target"));
   if (!choice) return Status::Ok();

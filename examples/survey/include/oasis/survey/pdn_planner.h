@@ -18,7 +18,7 @@
 #include <optional>
 #include <vector>
 
-#include "oasis/core/information_snapshot.h"
+#include "oasis/core/covariance_recovery.h"
 #include "oasis/planning/link_model.h"
 
 namespace oasis::survey {
@@ -45,7 +45,8 @@ struct PdnChoice {
 // The best target, or nullopt when no target reduces the expected uncertainty. path_lengths[id]
 // is the path travelled when keyframe id was taken (InvalidArgument when a snapshot node has
 // none). Errors from the covariance recovery (a snapshot without gauge, an unknown current node).
-StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(std::shared_ptr<const InformationSnapshot> snapshot,
+// `covariance` is the recovery of the snapshot to plan on (e.g. SlamSession::Covariance()).
+StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(const CovarianceRecovery& covariance,
                                                    NodeId current, const std::vector<double>& path_lengths,
                                                    const LinkModel& link_model, const PdnInputs& inputs);
 

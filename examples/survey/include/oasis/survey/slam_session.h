@@ -7,10 +7,11 @@
 #include <memory>
 #include <vector>
 
+#include "oasis/core/covariance_recovery.h"
 #include "oasis/core/information_snapshot.h"
 #include "oasis/core/pose_graph.h"
 #include "oasis/factors/camera_registration_factor.h"
-#include "oasis/survey/scenario.h"
+#include "oasis/survey/world.h"
 
 namespace oasis::survey {
 
@@ -31,7 +32,9 @@ struct KeyframeMeasurement {
 class SlamSession {
  public:
   // The first keyframe is anchored by a prior at `start` (the vehicle knows where it starts).
-  SlamSession(const Scenario& scenario, const Pose3& T_v_c, const Pose3& start);
+  // Uses the world's geometry only (its survey plane and camera extrinsic), never its truth;
+  // `world` must outlive the session.
+  SlamSession(const World& world, const Pose3& start);
 
   // Adds keyframe `id` with an initial estimate from dead reckoning. Ids go 0, 1, 2, …
   // (InvalidArgument otherwise): they index the simulator's per-keyframe records.
@@ -48,6 +51,8 @@ class SlamSession {
 
   // The snapshot at the current estimate (cached until the graph changes).
   StatusOr<std::shared_ptr<const InformationSnapshot>> Snapshot();
+  // The covariance recovery of the current snapshot (factorized once per graph revision).
+  StatusOr<const CovarianceRecovery*> Covariance();
   // U = det(Σ)^(1/6) of keyframe `id` (m-rad), from the current snapshot.
   StatusOr<double> Uncertainty(NodeId id);
 
@@ -58,6 +63,7 @@ class SlamSession {
   const Matrix6d& odometry_information() const { return odometry_information_; }
 
  private:
+  const World& world_;
   const Scenario& scenario_;
   Pose3 T_v_c_;
   Pose3 start_;
@@ -66,6 +72,7 @@ class SlamSession {
   Eigen::Matrix<double, 5, 5> registration_information_;
   std::shared_ptr<const InformationSnapshot> snapshot_;
   std::uint64_t snapshot_revision_ = ~std::uint64_t{0};
+  std::unique_ptr<CovarianceRecovery> covariance_;  // of snapshot_, when recovered
   NodeId latest_ = -1;
 };
 

@@ -1,0 +1,32 @@
+// Exact number text: the shortest decimal that reads back as the same double.
+#include "oasis/core/number_text.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <limits>
+
+namespace oasis {
+namespace {
+
+TEST(NumberTextTest, ExactNumberReadsBackAsTheSameDouble) {
+  for (double value : {0.6, 0.1 + 0.2, 1.0 / 3.0, -2.5e-7, std::numeric_limits<double>::max(),
+                       std::numeric_limits<double>::denorm_min()}) {
+    const std::string text = ExactNumber(value);
+    EXPECT_EQ(std::strtod(text.c_str(), nullptr), value) << text;
+  }
+  EXPECT_EQ(ExactNumber(0.6), "0.6");  // shortest, not 17 digits
+}
+
+TEST(NumberTextTest, ListsJoinWithTheSeparator) {
+  const double values[3] = {1.0, 0.5, -2.0};
+  EXPECT_EQ(ExactNumberList(values, 3, ", "), "1, 0.5, -2");
+  EXPECT_EQ(ExactNumberList(values, 1, ","), "1");
+  EXPECT_EQ(ExactNumberList(values, 0, ","), "");
+  std::string appended = "x";
+  AppendExactNumbers(values, 2, &appended);
+  EXPECT_EQ(appended, "x 1 0.5");
+}
+
+}  // namespace
+}  // namespace oasis
