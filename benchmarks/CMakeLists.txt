@@ -6,3 +6,13 @@ if(TARGET oasis::core)
     DEPS oasis::core oasis::examples_common Ceres::ceres gflags glog::glog)
   target_compile_definitions(bench_backend PRIVATE OASIS_SHARED_DATA_DIR="${OASIS_SHARED_DATA_DIR}")
 endif()
+if(TARGET oasis::planning)
+  oasis_add_program(bench_candidate_eval
+    SOURCES planning/bench_candidate_eval.cc
+    DEPS oasis::planning oasis::core oasis::examples_common gflags glog::glog)
+endif()
+if(TARGET oasis::survey)
+  oasis_add_program(bench_planning_event
+    SOURCES planning/bench_planning_event.cc
+    DEPS oasis::survey oasis::examples_common gflags glog::glog)
+endif()

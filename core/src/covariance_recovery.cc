@@ -198,23 +198,43 @@ StatusOr<Eigen::MatrixXd> CovarianceRecovery::JointMarginal(const std::vector<No
 }
 
 StatusOr<Eigen::MatrixXd> CovarianceRecovery::BlockColumn(NodeId id) const {
-  OASIS_ASSIGN_OR_RETURN(const int index, snapshot_->IndexOf(id));
-  Eigen::MatrixXd column = Eigen::MatrixXd::Zero(snapshot_->dimension(), kPoseTangentSize);
-  if (factorization_ == nullptr || reduced_block_[index] < 0) return column;
+  std::vector<NodeId> every_node(snapshot_->num_nodes());
+  for (int i = 0; i < snapshot_->num_nodes(); ++i) every_node[i] = snapshot_->node_id(i);
+  return CrossCovariance(every_node, {id});
+}
+
+StatusOr<Eigen::MatrixXd> CovarianceRecovery::CrossCovariance(
+    const std::vector<NodeId>& rows, const std::vector<NodeId>& columns) const {
+  auto reduced_blocks = [this](const std::vector<NodeId>& ids) -> StatusOr<std::vector<int>> {
+    std::vector<int> blocks;
+    blocks.reserve(ids.size());
+    for (NodeId id : ids) {
+      OASIS_ASSIGN_OR_RETURN(const int index, snapshot_->IndexOf(id));
+      blocks.push_back(reduced_block_[index]);
+    }
+    return blocks;
+  };
+  OASIS_ASSIGN_OR_RETURN(const std::vector<int> row_blocks, reduced_blocks(rows));
+  OASIS_ASSIGN_OR_RETURN(const std::vector<int> column_blocks, reduced_blocks(columns));
+  Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(
+      kPoseTangentSize * static_cast<Eigen::Index>(rows.size()),
+      kPoseTangentSize * static_cast<Eigen::Index>(columns.size()));
+  if (factorization_ == nullptr || rows.empty() || columns.empty()) return covariance;
 
   cholmod_common* common = &factorization_->common;
   cholmod_factor* factor = factorization_->factor;
-  const CholmodDensePtr E = IdentityColumns(factor->n, {reduced_block_[index]}, common);
+  const CholmodDensePtr E = IdentityColumns(factor->n, column_blocks, common);
   if (E == nullptr) return CholmodFailure("allocation", *common);
   const CholmodDensePtr X(cholmod_l_solve(CHOLMOD_A, factor, E.get(), common), CholmodDenseDeleter{common});
   if (X == nullptr) return CholmodFailure("solve", *common);
   const ConstDenseMap solution = AsEigen(*X);
-  for (int i = 0; i < snapshot_->num_nodes(); ++i) {
-    if (reduced_block_[i] < 0) continue;
-    column.middleRows<kPoseTangentSize>(snapshot_->tangent_offset(i)) =
-        solution.middleRows<kPoseTangentSize>(kPoseTangentSize * reduced_block_[i]);
+  // A fixed node's rows stay zero, and so do its columns (its identity columns were zero).
+  for (size_t r = 0; r < rows.size(); ++r) {
+    if (row_blocks[r] < 0) continue;
+    covariance.middleRows<kPoseTangentSize>(kPoseTangentSize * r) =
+        solution.middleRows<kPoseTangentSize>(kPoseTangentSize * row_blocks[r]);
   }
-  return column;
+  return covariance;
 }
 
 double CovarianceRecovery::ReciprocalConditionEstimate() const {

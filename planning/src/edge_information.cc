@@ -1,5 +1,7 @@
 #include "oasis/planning/edge_information.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -13,17 +15,22 @@
 namespace oasis {
 namespace {
 
+// A factor's w·JᵀJ at `poses`.
+StatusOr<FactorInformation> InformationOf(const PoseFactor& factor,
+                                          const std::vector<const Pose3*>& poses, double weight) {
+  FactorInformation information;
+  if (!ComputeFactorInformation(factor, poses.data(), weight, &information)) {
+    return NumericalFailureError(std::string(factor.type_name()) +
+                                 " factor cannot be evaluated on a planned edge");
+  }
+  return information;
+}
+
 // Sums information blocks by pose pair, (a, b) with a ≤ b.
 class BlockAccumulator {
  public:
-  // Adds the factor's w·JᵀJ on `references` (one per factor pose).
-  Status Add(const PoseFactor& factor, const std::vector<PoseReference>& references,
-             const std::vector<const Pose3*>& poses, double weight) {
-    FactorInformation information;
-    if (!ComputeFactorInformation(factor, poses.data(), weight, &information)) {
-      return NumericalFailureError(std::string(factor.type_name()) +
-                                   " factor cannot be evaluated on a planned edge");
-    }
+  // Adds a factor's information on `references` (one per factor pose).
+  void Add(const FactorInformation& information, const std::vector<PoseReference>& references) {
     for (int k = 0; k < information.num_poses; ++k) {
       for (int l = 0; l < information.num_poses; ++l) {
         if (references[l] < references[k]) continue;
@@ -32,7 +39,6 @@ class BlockAccumulator {
         sum += information.blocks[k][l];
       }
     }
-    return Status::Ok();
   }
 
   std::vector<InformationBlock> Blocks() const {
@@ -49,6 +55,49 @@ class BlockAccumulator {
 
   std::map<std::pair<PoseReference, PoseReference>, Matrix6d> blocks_;
 };
+
+// The odometry factor's information on (x_{k−1}, x_k) as a prediction (EdgeStep).
+Status SetPrediction(const FactorInformation& odometry, EdgeStep* step) {
+  const Eigen::LLT<Matrix6d> head(odometry.blocks[1][1]);
+  if (head.info() != Eigen::Success) {
+    return NumericalFailureError("an odometry step's information is not positive definite");
+  }
+  step->process_covariance = head.solve(Matrix6d::Identity());
+  step->transition = -head.solve(odometry.blocks[0][1].transpose());
+  return Status::Ok();
+}
+
+// V with Ω = V Vᵀ, from Ω's eigen-decomposition; directions Ω does not inform are left out.
+Eigen::MatrixXd SquareRoot(const Eigen::MatrixXd& information) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(information);
+  const Eigen::VectorXd& values = eigen.eigenvalues();  // ascending
+  const double floor = 1e-13 * std::max(values.maxCoeff(), 0.0);
+  int first = 0;
+  while (first < values.size() && !(values[first] > floor)) ++first;
+  const int rank = static_cast<int>(values.size()) - first;
+  return eigen.eigenvectors().rightCols(rank) *
+         values.tail(rank).cwiseSqrt().asDiagonal();
+}
+
+// V of Ω on [x_k, targets…] (EdgeStep) from the measurements on x_k alone and the
+// registrations, each on (target, x_k).
+Eigen::MatrixXd MeasurementRoot(const std::vector<FactorInformation>& on_pose,
+                                const std::vector<FactorInformation>& registrations) {
+  const int size = kPoseTangentSize * (1 + static_cast<int>(registrations.size()));
+  Eigen::MatrixXd omega = Eigen::MatrixXd::Zero(size, size);
+  for (const FactorInformation& information : on_pose) {
+    omega.topLeftCorner<6, 6>() += information.blocks[0][0];
+  }
+  for (size_t j = 0; j < registrations.size(); ++j) {
+    const int at = kPoseTangentSize * (1 + static_cast<int>(j));
+    const FactorInformation& information = registrations[j];
+    omega.block<6, 6>(at, at) += information.blocks[0][0];
+    omega.block<6, 6>(at, 0) += information.blocks[0][1];
+    omega.block<6, 6>(0, at) += information.blocks[1][0];
+    omega.topLeftCorner<6, 6>() += information.blocks[1][1];
+  }
+  return SquareRoot(omega);
+}
 
 // Roll and pitch (ZYX Euler) of a rotation.
 Eigen::Vector2d RollPitch(const Eigen::Quaterniond& rotation) {
@@ -95,29 +144,36 @@ StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3&
     const Pose3& previous = k == 1 ? tail : edge.poses[k - 2];
     const Pose3& pose = edge.poses[k - 1];
     const PoseReference here = PoseReference::EdgePose(k);
+    EdgeStep step;
 
-    const double step = (pose.translation - previous.translation).norm();
+    const double step_length = (pose.translation - previous.translation).norm();
     OASIS_ASSIGN_OR_RETURN(
         const RelativePoseFactor odometry,
         RelativePoseFactor::Create(previous.Inverse() * pose,
                                    problem.odometry_information *
-                                       (problem.odometry_step_length / std::max(step, 1e-9))));
-    OASIS_RETURN_IF_ERROR(
-        blocks.Add(odometry, {PoseReference::EdgePose(k - 1), here}, {&previous, &pose}, 1.0));
+                                       (problem.odometry_step_length / std::max(step_length, 1e-9))));
+    OASIS_ASSIGN_OR_RETURN(const FactorInformation odometry_information,
+                           InformationOf(odometry, {&previous, &pose}, 1.0));
+    blocks.Add(odometry_information, {PoseReference::EdgePose(k - 1), here});
+    OASIS_RETURN_IF_ERROR(SetPrediction(odometry_information, &step));
 
+    // The measurements at x_k, on [x_k, targets…] (Ω of EdgeStep).
+    std::vector<FactorInformation> measurements;  // on x_k
+    std::vector<FactorInformation> registrations;  // on (target, x_k)
     if (problem.depth_information > 0.0) {
       OASIS_ASSIGN_OR_RETURN(const DepthFactor depth,
                              DepthFactor::Create(pose.translation.z(), problem.depth_information));
-      OASIS_RETURN_IF_ERROR(blocks.Add(depth, {here}, {&pose}, 1.0));
+      OASIS_ASSIGN_OR_RETURN(FactorInformation information, InformationOf(depth, {&pose}, 1.0));
+      measurements.push_back(std::move(information));
     }
     if (!problem.attitude_information.isZero(0.0)) {
       const Eigen::Vector2d roll_pitch = RollPitch(pose.rotation);
       OASIS_ASSIGN_OR_RETURN(
           const AttitudeFactor attitude,
           AttitudeFactor::Create(roll_pitch.x(), roll_pitch.y(), problem.attitude_information));
-      OASIS_RETURN_IF_ERROR(blocks.Add(attitude, {here}, {&pose}, 1.0));
+      OASIS_ASSIGN_OR_RETURN(FactorInformation information, InformationOf(attitude, {&pose}, 1.0));
+      measurements.push_back(std::move(information));
     }
-
     OASIS_ASSIGN_OR_RETURN(const std::vector<ProposedLink> links, proposer.Propose(pose));
     for (const ProposedLink& link : links) {
       const Pose3& target = problem.snapshot->mean(link.target_index);
@@ -127,11 +183,17 @@ StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3&
           const CameraRegistrationFactor registration,
           CameraRegistrationFactor::Create(measurement, problem.registration_information,
                                            problem.T_v_c));
-      OASIS_RETURN_IF_ERROR(blocks.Add(registration,
-                                       {PoseReference::Keyframe(link.target_index), here},
-                                       {&target, &pose}, link.probability));
+      OASIS_ASSIGN_OR_RETURN(FactorInformation information,
+                             InformationOf(registration, {&target, &pose}, link.probability));
+      blocks.Add(information, {PoseReference::Keyframe(link.target_index), here});
+      registrations.push_back(std::move(information));
+      step.registration_targets.push_back(link.target_index);
       edge.links.push_back({k, link});
     }
+    for (const FactorInformation& information : measurements) blocks.Add(information, {here});
+
+    step.measurement_root = MeasurementRoot(measurements, registrations);
+    edge.steps.push_back(std::move(step));
   }
   edge.blocks = blocks.Blocks();
   return edge;

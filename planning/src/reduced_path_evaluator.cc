@@ -8,40 +8,11 @@ namespace {
 
 constexpr int kBlock = kPoseTangentSize;
 
-// Inserts 6 zero rows and columns at block `slot`.
-void InsertZeroBlock(Eigen::MatrixXd* matrix, int slot) {
-  const int n = static_cast<int>(matrix->rows());
-  const int at = kBlock * slot;
-  Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(n + kBlock, n + kBlock);
-  grown.topLeftCorner(at, at) = matrix->topLeftCorner(at, at);
-  grown.topRightCorner(at, n - at) = matrix->topRightCorner(at, n - at);
-  grown.bottomLeftCorner(n - at, at) = matrix->bottomLeftCorner(n - at, at);
-  grown.bottomRightCorner(n - at, n - at) = matrix->bottomRightCorner(n - at, n - at);
-  *matrix = std::move(grown);
-}
-
-// Marginalizes block `slot` out of an information matrix (Schur complement).
-Status EliminateBlock(Eigen::MatrixXd* information, int slot) {
-  const int n = static_cast<int>(information->rows());
-  const int at = kBlock * slot;
-  std::vector<int> keep;
-  for (int i = 0; i < n; ++i) {
-    if (i < at || i >= at + kBlock) keep.push_back(i);
-  }
-  const Eigen::LLT<Matrix6d> eliminated(information->block<kBlock, kBlock>(at, at));
-  if (eliminated.info() != Eigen::Success) {
-    return NumericalFailureError("a passed virtual pose has no positive-definite information");
-  }
-  const Eigen::MatrixXd coupling = (*information)(keep, Eigen::seqN(at, kBlock));
-  Eigen::MatrixXd kept = (*information)(keep, keep);
-  kept -= coupling * eliminated.solve(coupling.transpose());
-  *information = std::move(kept);
-  return Status::Ok();
-}
-
-// The edge pose a reference stands for, or −1 for a keyframe.
-int EdgePoseOf(const PoseReference& reference) {
-  return reference.kind == PoseReference::Kind::kEdgePose ? reference.index : -1;
+// The state's first row of a keyframe (−1 when it is not in the state).
+int RowOf(const ReducedPathState& state, int keyframe) {
+  const auto it = std::find(state.keyframes.begin(), state.keyframes.end(), keyframe);
+  if (it == state.keyframes.end()) return -1;
+  return kBlock * (static_cast<int>(it - state.keyframes.begin()) + (state.has_virtual ? 1 : 0));
 }
 
 }  // namespace
@@ -56,158 +27,174 @@ StatusOr<ReducedPathEvaluator> ReducedPathEvaluator::Create(const CovarianceReco
     return FailedPreconditionError("the current node " + std::to_string(current_node) +
                                    " is fixed: its covariance is zero");
   }
-  ReducedPathEvaluator evaluator(covariance, current_index, criterion);
-  OASIS_RETURN_IF_ERROR(evaluator.CoverTargets({}));
+  OASIS_ASSIGN_OR_RETURN(KeyframeCovarianceCache cache,
+                         KeyframeCovarianceCache::Create(covariance, current_index));
+  auto root = std::make_shared<ReducedPathState>();
+  root->keyframes = {current_index};
+  root->covariance = cache.Block(current_index, current_index);
+  const Eigen::LLT<Eigen::MatrixXd> prior(root->covariance);
+  if (prior.info() != Eigen::Success) {
+    return NumericalFailureError("the covariance of the current node " +
+                                 std::to_string(current_node) + " is not positive definite");
+  }
+  root->prior_factor = prior.matrixL();
+  ReducedPathEvaluator evaluator(covariance, std::move(cache), current_index, criterion);
+  evaluator.root_ = std::move(root);
   return evaluator;
 }
 
-ReducedPathEvaluator::ReducedPathEvaluator(const CovarianceRecovery* covariance, int current_index,
+ReducedPathEvaluator::ReducedPathEvaluator(const CovarianceRecovery* covariance,
+                                           KeyframeCovarianceCache cache, int current_index,
                                            UtilityCriterion criterion)
     : covariance_(covariance),
+      cache_(std::make_unique<KeyframeCovarianceCache>(std::move(cache))),
       current_index_(current_index),
-      criterion_(criterion),
-      cache_slot_(covariance->snapshot()->num_nodes(), -1) {}
+      criterion_(criterion) {}
 
-// Grows the cache by one block column Σ_{*t} = Λ⁻¹ E_t per new target (one solve each): its rows
-// at the current pose and at every cached or new target are the new covariance blocks.
-Status ReducedPathEvaluator::CoverTargets(const std::vector<int>& targets) const {
-  const InformationSnapshot& snapshot = *covariance_->snapshot();
-  if (joint_covariance_.size() == 0) {
-    OASIS_ASSIGN_OR_RETURN(const Matrix6d current,
-                           covariance_->Marginal(snapshot.node_id(current_index_)));
-    joint_covariance_ = current;
-    cache_slot_[current_index_] = 0;
+// x_k = F x_{k−1} + w replaces x_{k−1} in rows 0–5; from the root (`from_current`), x_{k−1} is c
+// in rows 6–11 and stays.
+void ReducedPathEvaluator::Predict(const EdgeStep& step, bool from_current,
+                                   Eigen::Ref<Eigen::MatrixXd> P) const {
+  const Eigen::Index n = P.rows();
+  const Eigen::Index first = from_current ? kBlock : 0;  // the columns x_k's rows get
+  const Eigen::Matrix<double, kBlock, Eigen::Dynamic> row =
+      step.transition * P.block(first, first, kBlock, n - first);
+  const Matrix6d variance = row.leftCols<kBlock>() * step.transition.transpose() +
+                            step.process_covariance;
+  P.block(0, first, kBlock, n - first) = row;
+  P.block(first, 0, n - first, kBlock) = row.transpose();
+  P.topLeftCorner<kBlock, kBlock>() = 0.5 * (variance + variance.transpose());
+}
+
+// Keyframe t enters by its regression on the state's keyframes S under the prior: P grows from
+// n to n + 6 rows (P and L are allocated at their final size), L from s to s + 6.
+Status ReducedPathEvaluator::Augment(int keyframe, Eigen::Index n, ReducedPathState* state) const {
+  Eigen::MatrixXd& P = state->covariance;
+  Eigen::MatrixXd& prior_factor = state->prior_factor;
+  const Eigen::Index s = n - kBlock;  // 6|S|: x_k's rows come first
+  const auto L = prior_factor.topLeftCorner(s, s);
+  Eigen::MatrixXd prior_cross(s, kBlock);  // Σ_{S,t}
+  for (Eigen::Index k = 0; k < s / kBlock; ++k) {
+    prior_cross.middleRows<kBlock>(kBlock * k) = cache_->Block(state->keyframes[k], keyframe);
   }
-  std::vector<int> missing;
-  for (int t : targets) {
-    if (cache_slot_[t] < 0 && std::find(missing.begin(), missing.end(), t) == missing.end()) {
-      missing.push_back(t);
-    }
+  const Eigen::MatrixXd b = L.triangularView<Eigen::Lower>().solve(prior_cross);
+  const Eigen::MatrixXd a = L.transpose().triangularView<Eigen::Upper>().solve(b);  // Aᵀ
+  const Matrix6d conditional = cache_->Block(keyframe, keyframe) - b.transpose() * b;
+  const Eigen::LLT<Matrix6d> conditional_factor(conditional);
+  if (conditional_factor.info() != Eigen::Success) {
+    return NumericalFailureError(
+        "the prior joint covariance of the path's keyframes is singular at node " +
+        std::to_string(covariance_->snapshot()->node_id(keyframe)));
   }
-  if (missing.empty()) return Status::Ok();
-  std::vector<Eigen::MatrixXd> columns;
-  for (int t : missing) {
-    OASIS_ASSIGN_OR_RETURN(Eigen::MatrixXd column, covariance_->BlockColumn(snapshot.node_id(t)));
-    columns.push_back(std::move(column));
-  }
-  // The cache's poses after growing: c, the cached targets, then the new ones.
-  std::vector<int> poses = {current_index_};
-  poses.insert(poses.end(), cached_targets_.begin(), cached_targets_.end());
-  const int old_size = static_cast<int>(poses.size());
-  poses.insert(poses.end(), missing.begin(), missing.end());
-  Eigen::MatrixXd grown(kBlock * poses.size(), kBlock * poses.size());
-  grown.topLeftCorner(kBlock * old_size, kBlock * old_size) = joint_covariance_;
-  for (size_t m = 0; m < missing.size(); ++m) {
-    const int slot = old_size + static_cast<int>(m);
-    for (size_t p = 0; p < poses.size(); ++p) {
-      const Matrix6d block = columns[m].middleRows<kBlock>(kBlock * poses[p]);  // Σ_{p, t}
-      grown.block<kBlock, kBlock>(kBlock * p, kBlock * slot) = block;
-      grown.block<kBlock, kBlock>(kBlock * slot, kBlock * p) = block.transpose();
-    }
-  }
-  joint_covariance_ = std::move(grown);
-  for (size_t m = 0; m < missing.size(); ++m) {
-    cached_targets_.push_back(missing[m]);
-    cache_slot_[missing[m]] = old_size + static_cast<int>(m);
-  }
+  const Eigen::Matrix<double, kBlock, Eigen::Dynamic> rows =
+      a.transpose() * P.block(kBlock, 0, s, n);
+  const Matrix6d variance = conditional + rows.middleCols(kBlock, s) * a;
+  P.block(n, 0, kBlock, n) = rows;
+  P.block(0, n, n, kBlock) = rows.transpose();
+  P.block<kBlock, kBlock>(n, n) = 0.5 * (variance + variance.transpose());
+  prior_factor.block(0, s, s, kBlock).setZero();
+  prior_factor.block(s, 0, kBlock, s) = b.transpose();
+  prior_factor.block<kBlock, kBlock>(s, s) = conditional_factor.matrixL();
+  state->keyframes.push_back(keyframe);
   return Status::Ok();
 }
 
-std::shared_ptr<const ReducedPathState> ReducedPathEvaluator::Root() const {
-  auto root = std::make_shared<ReducedPathState>();
-  root->information = Matrix6d::Zero();
-  return root;
+// P ← P − G (I + Vᵀ P_II V)⁻¹ Gᵀ with G = P_{·,I} V: the information form's Λ + E Ω Eᵀ, inverted
+// by Woodbury, as a symmetric rank-q update of P. A fixed target's rows of V are dropped (its pose
+// is exact).
+Status ReducedPathEvaluator::Update(const EdgeStep& step, const ReducedPathState& state,
+                                    Eigen::Ref<Eigen::MatrixXd> P) const {
+  const Eigen::MatrixXd& V = step.measurement_root;
+  if (V.cols() == 0) return Status::Ok();
+  // (first state row, first row of V) of each pose the measurements touch: x_k, then the targets.
+  std::vector<std::pair<int, int>> poses = {{0, 0}};
+  for (size_t j = 0; j < step.registration_targets.size(); ++j) {
+    const int row = RowOf(state, step.registration_targets[j]);
+    if (row >= 0) poses.emplace_back(row, kBlock * (1 + static_cast<int>(j)));  // else fixed
+  }
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(P.rows(), V.cols());
+  for (const auto& [state_row, v_row] : poses) {
+    G.noalias() += P.middleCols<kBlock>(state_row) * V.middleRows<kBlock>(v_row);
+  }
+  Eigen::MatrixXd inner = Eigen::MatrixXd::Identity(V.cols(), V.cols());
+  for (const auto& [state_row, v_row] : poses) {
+    inner.noalias() += V.middleRows<kBlock>(v_row).transpose() * G.middleRows<kBlock>(state_row);
+  }
+  const Eigen::LLT<Eigen::MatrixXd> factor(inner);
+  if (factor.info() != Eigen::Success) {
+    return NumericalFailureError("a path's measurement update is not positive definite");
+  }
+  Eigen::MatrixXd K = G.transpose();
+  factor.matrixL().solveInPlace(K);  // L⁻¹Gᵀ: P ← P − KᵀK
+  P.selfadjointView<Eigen::Lower>().rankUpdate(K.transpose(), -1.0);
+  P.triangularView<Eigen::StrictlyUpper>() = P.transpose();
+  return Status::Ok();
 }
 
+Status ReducedPathEvaluator::Prepare(const EdgeInformation& edge) const {
+  const InformationSnapshot& snapshot = *covariance_->snapshot();
+  std::vector<int> targets;
+  for (const EdgeStep& step : edge.steps) {
+    for (int t : step.registration_targets) {
+      if (!snapshot.is_fixed(t)) targets.push_back(t);
+    }
+  }
+  return cache_->Cover(targets);
+}
+
+// The child's P and L are allocated once, at their final size: x_k's rows (reserved at the root),
+// the parent's keyframes, then the keyframes this edge registers with first, in that order.
 StatusOr<std::shared_ptr<const ReducedPathState>> ReducedPathEvaluator::Extend(
     const ReducedPathState& state, const EdgeInformation& edge) const {
   const InformationSnapshot& snapshot = *covariance_->snapshot();
-  auto next = std::make_shared<ReducedPathState>(state);
-  ReducedPathState& s = *next;
-  auto num_keyframe_slots = [&s] { return 1 + static_cast<int>(s.targets.size()); };
-  // Slot of a keyframe (the current one, or a target; new targets go before the virtual poses);
-  // −1 for a fixed keyframe, whose pose is exact: its rows are dropped, as the reference does.
-  auto keyframe_slot = [&](int index) -> int {
-    if (index == current_index_) return 0;
-    if (snapshot.is_fixed(index)) return -1;
-    auto it = std::find(s.targets.begin(), s.targets.end(), index);
-    if (it != s.targets.end()) return 1 + static_cast<int>(it - s.targets.begin());
-    const int slot = num_keyframe_slots();
-    s.targets.push_back(index);
-    InsertZeroBlock(&s.information, slot);
-    return slot;
-  };
-  // Blocks grouped by the highest edge pose they involve: group k is added once x_k exists.
-  // Keyframe-only blocks (a registration's target side) go with group 0: keyframes persist.
-  std::vector<std::vector<const InformationBlock*>> groups(edge.num_poses() + 1);
-  for (const InformationBlock& block : edge.blocks) {
-    groups[std::max({0, EdgePoseOf(block.row), EdgePoseOf(block.col)})].push_back(&block);
-  }
-  for (int k = 0; k <= edge.num_poses(); ++k) {
-    if (k > 0) {
-      s.information.conservativeResize(s.information.rows() + kBlock, s.information.cols() + kBlock);
-      s.information.rightCols<kBlock>().setZero();
-      s.information.bottomRows<kBlock>().setZero();
-    }
-    // x_k is the last slot; x_{k−1} the one before (k > 0), or the tail (c or x_last) for k = 0.
-    auto slot_of = [&](const PoseReference& reference) -> int {
-      if (reference.kind == PoseReference::Kind::kKeyframe) return keyframe_slot(reference.index);
-      const bool tail_is_current = !state.has_virtual && reference.index == 0;
-      if (tail_is_current) return 0;
-      const int last = static_cast<int>(s.information.rows()) / kBlock - 1;
-      return reference.index == k ? last : last - 1;
-    };
-    for (const InformationBlock* block : groups[k]) {
-      // Keyframes first: a new target's slot shifts the virtual poses' slots.
-      const bool row_first = block->row.kind == PoseReference::Kind::kKeyframe;
-      const int first = slot_of(row_first ? block->row : block->col);
-      const int second = slot_of(row_first ? block->col : block->row);
-      const int row = row_first ? first : second;
-      const int col = row_first ? second : first;
-      if (row < 0 || col < 0) continue;
-      s.information.block<kBlock, kBlock>(kBlock * row, kBlock * col) += block->block;
-      if (row != col) {
-        s.information.block<kBlock, kBlock>(kBlock * col, kBlock * row) += block->block.transpose();
+  OASIS_RETURN_IF_ERROR(Prepare(edge));
+  std::vector<int> entering;
+  for (const EdgeStep& step : edge.steps) {
+    for (int t : step.registration_targets) {
+      if (!snapshot.is_fixed(t) && RowOf(state, t) < 0 &&
+          std::find(entering.begin(), entering.end(), t) == entering.end()) {
+        entering.push_back(t);
       }
     }
-    // x_{k−1} gets no further factor once x_k's are in: eliminate it (never c).
-    const bool previous_is_virtual = k > 1 || (k == 1 && state.has_virtual);
-    if (previous_is_virtual) {
-      OASIS_RETURN_IF_ERROR(
-          EliminateBlock(&s.information, static_cast<int>(s.information.rows()) / kBlock - 2));
-    }
   }
-  s.has_virtual = true;
+  const Eigen::Index s = state.prior_factor.rows();
+  const Eigen::Index s_final = s + kBlock * static_cast<Eigen::Index>(entering.size());
+  auto next = std::make_shared<ReducedPathState>();
+  next->keyframes.reserve(state.keyframes.size() + entering.size());
+  next->keyframes = state.keyframes;
+  next->has_virtual = true;
+  next->covariance.resize(kBlock + s_final, kBlock + s_final);
+  if (state.has_virtual) {
+    next->covariance.topLeftCorner(kBlock + s, kBlock + s) = state.covariance;
+  } else {
+    next->covariance.block(kBlock, kBlock, s, s) = state.covariance;
+  }
+  next->prior_factor.resize(s_final, s_final);
+  next->prior_factor.topLeftCorner(s, s) = state.prior_factor;
+  Eigen::Index n = kBlock + s;  // rows of P in use
+  bool from_current = !state.has_virtual;
+  for (const EdgeStep& step : edge.steps) {
+    Predict(step, from_current, next->covariance.topLeftCorner(n, n));
+    from_current = false;
+    for (int t : step.registration_targets) {
+      if (!snapshot.is_fixed(t) && RowOf(*next, t) < 0) {
+        OASIS_RETURN_IF_ERROR(Augment(t, n, next.get()));
+        n += kBlock;
+      }
+    }
+    OASIS_RETURN_IF_ERROR(Update(step, *next, next->covariance.topLeftCorner(n, n)));
+  }
   return std::shared_ptr<const ReducedPathState>(std::move(next));
 }
 
 StatusOr<PathUncertainty> ReducedPathEvaluator::Uncertainty(const ReducedPathState& state) const {
-  OASIS_RETURN_IF_ERROR(CoverTargets(state.targets));
-  std::vector<int> rows;  // of the joint covariance cache: c, then the state's targets
-  for (int r = 0; r < kBlock; ++r) rows.push_back(r);
-  for (int t : state.targets) {
-    for (int r = 0; r < kBlock; ++r) rows.push_back(kBlock * cache_slot_[t] + r);
-  }
-  const Eigen::MatrixXd prior_covariance = joint_covariance_(rows, rows);
-  const Eigen::LLT<Eigen::MatrixXd> prior(prior_covariance);
-  if (prior.info() != Eigen::Success) {
-    return NumericalFailureError("the joint covariance of the path's keyframes is singular");
-  }
-  Eigen::MatrixXd information = state.information;
-  const int keyframe_rows = static_cast<int>(rows.size());
-  information.topLeftCorner(keyframe_rows, keyframe_rows) +=
-      prior.solve(Eigen::MatrixXd::Identity(keyframe_rows, keyframe_rows));
-  const Eigen::LLT<Eigen::MatrixXd> total(information);
-  if (total.info() != Eigen::Success) {
-    return NumericalFailureError("the path's information is not positive definite");
-  }
-  const int n = static_cast<int>(information.rows());
-  Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(n, kBlock);
-  unit.bottomRows<kBlock>().setIdentity();
   PathUncertainty result;
-  result.covariance = total.solve(unit).bottomRows<kBlock>();
+  result.covariance = state.covariance.topLeftCorner<kBlock, kBlock>();
   result.covariance = 0.5 * (result.covariance + result.covariance.transpose()).eval();
   result.uncertainty = Utility(result.covariance, criterion_);
+  if (!(result.uncertainty > 0.0)) {
+    return NumericalFailureError("the terminating covariance of a path is not positive definite");
+  }
   return result;
 }
 

@@ -113,6 +113,7 @@ Status RrgPlanner::Connect(int from, int to, bool on_chain) {
   OASIS_ASSIGN_OR_RETURN(EdgeInformation information,
                          ComputeEdgeInformation(roadmap_.vertex(from).pose, roadmap_.vertex(to).pose,
                                                 options_.pose_spacing, *problem_, *proposer_));
+  if (reduced_ != nullptr) OASIS_RETURN_IF_ERROR(reduced_->Prepare(information));
   const int edge = roadmap_.AddEdge(from, to, on_chain, std::move(information));
   // Candidates already at `from` continue along the new edge.
   for (int c : roadmap_.vertex(from).candidates) {

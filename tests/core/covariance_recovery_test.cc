@@ -123,6 +123,18 @@ void ExpectMatchesDense(const InformationSnapshot& snapshot, const CovarianceRec
 
   // Out of order, with a repeat.
   const std::vector<int> order = {5, 2, snapshot.num_nodes() - 1, 2, 0};
+  std::vector<NodeId> ordered_ids;
+  std::vector<int> ordered_rows;
+  for (int i : order) {
+    ordered_ids.push_back(snapshot.node_id(i));
+    for (int c = 0; c < 6; ++c) ordered_rows.push_back(6 * i + c);
+  }
+  const std::vector<NodeId> first_ids(ordered_ids.begin(), ordered_ids.begin() + 2);
+  const std::vector<int> first_rows(ordered_rows.begin(), ordered_rows.begin() + 12);
+  auto cross = recovery.CrossCovariance(ordered_ids, first_ids);
+  ASSERT_TRUE(cross.ok()) << cross.status().ToString();
+  const Eigen::MatrixXd expected_cross = expected(ordered_rows, first_rows);
+  EXPECT_LT(RelativeError(*cross, expected_cross), tolerance);
   std::vector<NodeId> ids;
   std::vector<int> rows;
   for (int i : order) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <map>
 
 #include "oasis/core/snapshot_builder.h"
 #include "oasis/factors/attitude_factor.h"
@@ -35,6 +36,13 @@ EdgeCase MakeEdgeCase() {
   return edge_case;
 }
 
+// From the last keyframe toward the salient keyframes (x < 2.5 m) of the last trackline.
+StatusOr<EdgeInformation> EdgeTowardTheSalientKeyframes(const EdgeCase& edge_case, double spacing) {
+  const Pose3 tail = edge_case.fixture->keyframes.back();
+  const Pose3 head(tail.translation + Eigen::Vector3d(-1.7, -0.6, 0.0), tail.rotation);
+  return ComputeEdgeInformation(tail, head, spacing, edge_case.fixture->problem, *edge_case.proposer);
+}
+
 TEST(EdgeInformationTest, InterpolatesPosesAtMostSpacingApart) {
   const Pose3 tail(Eigen::Vector3d(0, 0, 0), Eigen::Quaterniond::Identity());
   const Pose3 head(Eigen::Vector3d(1.2, 0.5, 0),
@@ -64,10 +72,8 @@ TEST(EdgeInformationTest, EqualsTheSnapshotOfTheReallyExtendedGraph) {
   EdgeCase edge_case = MakeEdgeCase();
   const PlanningProblem& problem = edge_case.fixture->problem;
   const Pose3 tail = edge_case.fixture->keyframes.back();
-  // Toward the salient keyframes (x < 2.5 m) of the last trackline.
-  const Pose3 head(tail.translation + Eigen::Vector3d(-1.7, -0.6, 0.0), tail.rotation);
   // Virtual poses 0.25 m apart while the odometry information is per 0.5 m: the scaling counts.
-  auto edge = ComputeEdgeInformation(tail, head, 0.25, problem, *edge_case.proposer);
+  auto edge = EdgeTowardTheSalientKeyframes(edge_case, 0.25);
   ASSERT_TRUE(edge.ok()) << edge.status().ToString();
   ASSERT_EQ(edge->num_poses(), 8);
   EXPECT_GT(edge->links.size(), 0u);
@@ -113,6 +119,52 @@ TEST(EdgeInformationTest, EqualsTheSnapshotOfTheReallyExtendedGraph) {
   const Eigen::MatrixXd really((*extended)->information());
   ASSERT_EQ(really.rows(), planned.rows());
   EXPECT_LT((really - planned).norm(), 1e-9 * really.norm());
+}
+
+// The per-pose covariance form (EdgeStep) must carry exactly the summed blocks' information:
+// the odometry's [[FᵀQ⁻¹F, −FᵀQ⁻¹], [−Q⁻¹F, Q⁻¹]] on (x_{k−1}, x_k) plus Ω = V Vᵀ on
+// [x_k, targets], summed over the steps, gives every block back.
+TEST(EdgeInformationTest, StepsCarryTheBlocksInformation) {
+  EdgeCase edge_case = MakeEdgeCase();
+  auto edge = EdgeTowardTheSalientKeyframes(edge_case, 0.25);
+  ASSERT_TRUE(edge.ok()) << edge.status().ToString();
+  ASSERT_EQ(edge->steps.size(), edge->poses.size());
+  int registrations = 0;
+  std::map<std::pair<PoseReference, PoseReference>, Matrix6d> from_steps;
+  auto add = [&](PoseReference a, PoseReference b, const Matrix6d& block) {
+    if (b < a) return;  // the blocks keep (a, b) with a ≤ b
+    auto [it, inserted] = from_steps.try_emplace({a, b}, Matrix6d::Zero());
+    it->second += block;
+  };
+  for (int k = 1; k <= edge->num_poses(); ++k) {
+    const EdgeStep& step = edge->steps[k - 1];
+    const Matrix6d D = step.process_covariance.inverse();
+    const Matrix6d& F = step.transition;
+    const PoseReference previous = PoseReference::EdgePose(k - 1);
+    const PoseReference here = PoseReference::EdgePose(k);
+    add(previous, previous, F.transpose() * D * F);
+    add(previous, here, -F.transpose() * D);
+    add(here, here, D);
+    const Eigen::MatrixXd omega = step.measurement_root * step.measurement_root.transpose();
+    ASSERT_EQ(omega.rows(), 6 * (1 + static_cast<int>(step.registration_targets.size())));
+    add(here, here, omega.topLeftCorner<6, 6>());
+    for (size_t j = 0; j < step.registration_targets.size(); ++j) {
+      const PoseReference target = PoseReference::Keyframe(step.registration_targets[j]);
+      const int at = 6 * (1 + static_cast<int>(j));
+      add(target, target, omega.block<6, 6>(at, at));
+      add(target, here, omega.block<6, 6>(at, 0));
+      ++registrations;
+    }
+  }
+  EXPECT_EQ(registrations, static_cast<int>(edge->links.size()));
+  EXPECT_GT(registrations, 0);
+  ASSERT_EQ(from_steps.size(), edge->blocks.size());
+  for (const InformationBlock& block : edge->blocks) {
+    const auto it = from_steps.find({block.row, block.col});
+    ASSERT_NE(it, from_steps.end());
+    EXPECT_LT((it->second - block.block).norm(), 1e-9 * std::max(1.0, block.block.norm()))
+        << "block (" << block.row.index << ", " << block.col.index << ")";
+  }
 }
 
 TEST(PathEvaluatorTest, ReferenceEqualsTheDenseInverse) {

@@ -51,6 +51,11 @@ class CovarianceRecovery {
   // Σ_{*i}: the 6n × 6 block column of Σ for a node (rows in block order, zero rows for fixed
   // nodes), from Λ_r Σ_{*i} = E_i. NotFound names an unknown node.
   StatusOr<Eigen::MatrixXd> BlockColumn(NodeId id) const;
+  // Σ_{rows, columns}: the 6r × 6c blocks of Σ between two lists of nodes, from one solve with 6c
+  // right-hand sides (the block columns of `columns`, read at `rows`), so it holds 6n × 6c doubles
+  // while it runs. NotFound names an unknown node.
+  StatusOr<Eigen::MatrixXd> CrossCovariance(const std::vector<NodeId>& rows,
+                                            const std::vector<NodeId>& columns) const;
   // The 6k × 6k joint covariance of `ids` in the given order (repeats allowed; an empty list gives
   // a 0 × 0 matrix), from one multi-right-hand-side solve. NotFound names an unknown node.
   StatusOr<Eigen::MatrixXd> JointMarginal(const std::vector<NodeId>& ids) const;

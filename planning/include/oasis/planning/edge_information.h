@@ -11,9 +11,15 @@
 //   registration x_k ↔ t     : CameraRegistrationFactor to each proposed keyframe t, times its
 //                              success probability P_L                          (Λ_cam)
 // — the same factors, and the same Jacobians, the backend optimizes with.
+//
+// The information is kept twice, from one computation: summed by pose pair (`blocks`, what an
+// information-form evaluator adds to Λ), and per virtual pose in the form a covariance-form
+// evaluator applies it (`steps`: the odometry as a prediction, then the pose's measurements).
 #pragma once
 
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "oasis/core/pose3.h"
 #include "oasis/core/status.h"
@@ -51,10 +57,24 @@ struct ExpectedLink {
   ProposedLink link;
 };
 
+// What x_k adds, in covariance form. The odometry factor, information [[A, B], [Bᵀ, D]] on
+// (x_{k−1}, x_k) with A = B D⁻¹ Bᵀ (a relative-pose factor: it says nothing about x_{k−1} alone),
+// is the prediction x_k = F x_{k−1} + w, F = −D⁻¹Bᵀ, w ~ N(0, Q = D⁻¹). The measurements at x_k —
+// depth, attitude and the registrations, times P_L — have information Ω = V Vᵀ on the stacked
+// poses [x_k, registration_targets…] (6 rows each; fixed targets included: dropping a pose's rows
+// of V gives Ω without that pose, as for the blocks).
+struct EdgeStep {
+  Matrix6d transition;          // F
+  Matrix6d process_covariance;  // Q
+  std::vector<int> registration_targets;  // snapshot block indices, distinct
+  Eigen::MatrixXd measurement_root;       // V: 6(1 + targets) rows, rank(Ω) columns
+};
+
 struct EdgeInformation {
   std::vector<Pose3> poses;  // x_1 … x_m
   double length = 0.0;       // metres
   std::vector<InformationBlock> blocks;
+  std::vector<EdgeStep> steps;  // one per pose x_1 … x_m
   std::vector<ExpectedLink> links;
 
   int num_poses() const { return static_cast<int>(poses.size()); }

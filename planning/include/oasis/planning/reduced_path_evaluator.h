@@ -1,19 +1,23 @@
-// ReducedPathEvaluator: exact terminating covariances whose per-candidate cost does not depend on
-// the map size (the reduction behind rAMDL, Kopitkov & Indelman 2017).
+// ReducedPathEvaluator: exact terminating covariances at a per-candidate cost that does not grow
+// with the map (the reduction behind rAMDL, Kopitkov & Indelman 2017), in covariance form.
 //
 // A candidate's factors touch only its virtual poses, the current keyframe c and the keyframes T
-// its registrations link to. Marginalizing every other keyframe from Λ_path leaves, exactly,
-// the snapshot's prior marginal on (c, T) — the inverse of their joint covariance Σ_{cT} — plus
-// the path's own factors. And a virtual pose, once passed, gets no further factor: it is
-// eliminated (Schur complement) as soon as the next one is added. So a candidate is summarized by
-//     R  — the path's factor information reduced onto (c, T, x_last)
-// and extending it by one edge costs a few small dense operations; then
-//     Σ_term = [(R + Σ_{cT}⁻¹ ⊕ 0)⁻¹]_{x_last}.
-// Σ_{cT} comes from one event-wide cache of joint covariances of c and every keyframe the
-// roadmap's edges link to, recovered from the snapshot's factorization when new targets appear.
-// Equal to ReferencePathEvaluator (the tests check 1e-9). The per-candidate cost does not depend
-// on the map's size n, but grows with the number of keyframes the candidate registers with; the
-// joint covariance cache grows by one sparse solve per new target (a cost that grows with n).
+// it registers with. So the posterior of the map's other keyframes never needs to be formed: a
+// candidate is summarized by the joint posterior covariance P of (x_last, c, T), and extending it
+// along an edge is a Kalman filter over that small state. Per virtual pose x_k (EdgeStep):
+//   predict   x_k = F x_{k−1} + w: x_k's rows are F times x_{k−1}'s, Σ_kk = F Σ Fᵀ + Q, and
+//             x_{k−1} (no later factor touches it) leaves the state;
+//   augment   a keyframe t registered with for the first time enters from the prior: the path
+//             has only informed (c, T), so t = A (c, T) + e with A = Σ_{t,S} Σ_S⁻¹ (S = c, T;
+//             prior covariances from the event's KeyframeCovarianceCache), which gives its
+//             posterior rows A P_{S,·} and Var(t) = Σ_tt − A Σ_{S,t} + A P_SS Aᵀ;
+//   update    the measurements at x_k, Ω = V Vᵀ on [x_k, targets], as one Woodbury update
+//             P ← P − G (I + VᵀP_II V)⁻¹ Gᵀ, G = P_{·,I} V (rank: 3 for depth and attitude, +5
+//             per registration, weighted by P_L).
+// The terminating covariance is P's x_last block: no factorization per candidate. A child
+// candidate extends its parent's state by its last edge (the planner keeps the states in its
+// candidate tree). Equal to ReferencePathEvaluator to roundoff (the tests check 1e-9). A state
+// holds (6(|T| + 2))² doubles and the prior's Cholesky factor, whatever the map's size.
 #pragma once
 
 #include <memory>
@@ -23,28 +27,33 @@
 
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/planning/edge_information.h"
+#include "oasis/planning/keyframe_covariance_cache.h"
 #include "oasis/planning/path_evaluator.h"
 
 namespace oasis {
 
-// A candidate path reduced onto (c, T, x_last): blocks in that order; x_last is absent at the
-// root (the path ends at c).
+// A candidate path reduced onto (x_last, c, T): 6 rows per pose in that order; x_last is absent
+// at the root (the path ends at c).
 struct ReducedPathState {
-  std::vector<int> targets;     // snapshot block indices of T, in order of appearance
+  std::vector<int> keyframes;   // snapshot block indices: c, then T in order of appearance
   bool has_virtual = false;     // whether x_last exists
-  Eigen::MatrixXd information;  // 6(1 + |T| + has_virtual) square
+  Eigen::MatrixXd covariance;   // P, the joint posterior covariance
+  Eigen::MatrixXd prior_factor; // lower Cholesky factor of the keyframes' prior joint covariance
 };
 
 class ReducedPathEvaluator final : public PathEvaluator {
  public:
   // `covariance` factorizes the snapshot and must outlive the evaluator. FailedPrecondition when
-  // the current keyframe is fixed (use the reference evaluator then). Not thread-safe: the joint
-  // covariance cache grows as paths reach new keyframes.
+  // the current keyframe is fixed (use the reference evaluator then). Not thread-safe: the
+  // keyframe covariance cache grows as paths reach new keyframes.
   static StatusOr<ReducedPathEvaluator> Create(const CovarianceRecovery* covariance,
                                                NodeId current_node, UtilityCriterion criterion);
 
   // The state of the empty path (the current keyframe).
-  std::shared_ptr<const ReducedPathState> Root() const;
+  std::shared_ptr<const ReducedPathState> Root() const { return root_; }
+  // Recovers the prior covariance of the keyframes `edge` registers with now, once per event
+  // (Extend does it when needed; the planner calls it when it makes the edge).
+  Status Prepare(const EdgeInformation& edge) const;
   // The state after traversing `edge` from `state`.
   StatusOr<std::shared_ptr<const ReducedPathState>> Extend(const ReducedPathState& state,
                                                            const EdgeInformation& edge) const;
@@ -54,19 +63,22 @@ class ReducedPathEvaluator final : public PathEvaluator {
   // PathEvaluator: extends from the root along `path` (no caching).
   StatusOr<PathUncertainty> Evaluate(const std::vector<const EdgeInformation*>& path) const override;
 
+  // Keyframes whose prior covariance the event has recovered so far.
+  int num_cached_keyframes() const { return cache_->num_covered(); }
+
  private:
-  ReducedPathEvaluator(const CovarianceRecovery* covariance, int current_index,
-                       UtilityCriterion criterion);
-  // Makes sure the joint covariance cache covers `targets`.
-  Status CoverTargets(const std::vector<int>& targets) const;
+  ReducedPathEvaluator(const CovarianceRecovery* covariance, KeyframeCovarianceCache cache,
+                       int current_index, UtilityCriterion criterion);
+  void Predict(const EdgeStep& step, bool from_current, Eigen::Ref<Eigen::MatrixXd> P) const;
+  Status Augment(int keyframe, Eigen::Index n, ReducedPathState* state) const;
+  Status Update(const EdgeStep& step, const ReducedPathState& state,
+                Eigen::Ref<Eigen::MatrixXd> P) const;
 
   const CovarianceRecovery* covariance_;
+  std::unique_ptr<KeyframeCovarianceCache> cache_;  // grows during const evaluation
   int current_index_;
   UtilityCriterion criterion_;
-  // Joint covariance of [c, cached_targets_...], 6 rows per pose.
-  mutable std::vector<int> cached_targets_;
-  mutable std::vector<int> cache_slot_;  // per snapshot block: its slot in the cache (0 = c), −1
-  mutable Eigen::MatrixXd joint_covariance_;
+  std::shared_ptr<const ReducedPathState> root_;
 };
 
 }  // namespace oasis
