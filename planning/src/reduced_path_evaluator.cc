@@ -38,17 +38,16 @@ StatusOr<ReducedPathEvaluator> ReducedPathEvaluator::Create(const CovarianceReco
                                  std::to_string(current_node) + " is not positive definite");
   }
   root->prior_factor = prior.matrixL();
-  ReducedPathEvaluator evaluator(covariance, std::move(cache), current_index, criterion);
+  ReducedPathEvaluator evaluator(covariance, std::move(cache), criterion);
   evaluator.root_ = std::move(root);
   return evaluator;
 }
 
 ReducedPathEvaluator::ReducedPathEvaluator(const CovarianceRecovery* covariance,
-                                           KeyframeCovarianceCache cache, int current_index,
+                                           KeyframeCovarianceCache cache,
                                            UtilityCriterion criterion)
     : covariance_(covariance),
       cache_(std::make_unique<KeyframeCovarianceCache>(std::move(cache))),
-      current_index_(current_index),
       criterion_(criterion) {}
 
 // x_k = F x_{k−1} + w replaces x_{k−1} in rows 0–5; from the root (`from_current`), x_{k−1} is c

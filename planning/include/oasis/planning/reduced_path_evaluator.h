@@ -68,7 +68,7 @@ class ReducedPathEvaluator final : public PathEvaluator {
 
  private:
   ReducedPathEvaluator(const CovarianceRecovery* covariance, KeyframeCovarianceCache cache,
-                       int current_index, UtilityCriterion criterion);
+                       UtilityCriterion criterion);
   void Predict(const EdgeStep& step, bool from_current, Eigen::Ref<Eigen::MatrixXd> P) const;
   Status Augment(int keyframe, Eigen::Index n, ReducedPathState* state) const;
   Status Update(const EdgeStep& step, const ReducedPathState& state,
@@ -76,7 +76,6 @@ class ReducedPathEvaluator final : public PathEvaluator {
 
   const CovarianceRecovery* covariance_;
   std::unique_ptr<KeyframeCovarianceCache> cache_;  // grows during const evaluation
-  int current_index_;
   UtilityCriterion criterion_;
   std::shared_ptr<const ReducedPathState> root_;
 };
