@@ -13,7 +13,9 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -29,6 +31,7 @@ DEFINE_string(scenario_file, "", "a scenario file instead of --scenario");
 DEFINE_double(budget_ms, -1.0, "time budget per planning event, ms (default: the scenario's; 0: none)");
 DEFINE_int32(iterations, -1, "RRG iterations per event at most (default: the scenario's)");
 DEFINE_uint32(seed, 1, "seed of the survey and of the planner");
+DEFINE_int32(busy_threads, 0, "threads kept spinning during the survey (loads the other cores)");
 DEFINE_string(json, "", "write the events and the medians here (JSON)");
 
 namespace oasis::benchmarks {
@@ -50,6 +53,14 @@ int Main() {
   if (!simulator.ok()) return Fail(1, simulator.status());
   std::fprintf(stderr, "%s, seed %u: budget %.0f ms, at most %d iterations per event\n",
                scenario->name.c_str(), FLAGS_seed, scenario->budget_ms, scenario->iterations);
+  std::atomic<bool> done{false};
+  std::vector<std::thread> busy;
+  for (int t = 0; t < FLAGS_busy_threads; ++t) {
+    busy.emplace_back([&done] {
+      volatile double sink = 0.0;
+      while (!done.load(std::memory_order_relaxed)) sink = sink + 1.0;
+    });
+  }
   int last_decile = -1;
   const auto result = (*simulator)->Run([&](double fraction, int keyframes) {
     const int decile = static_cast<int>(fraction * 10.0);
@@ -57,13 +68,15 @@ int Main() {
     last_decile = decile;
     std::fprintf(stderr, "  %3d%% of the tracklines, %d keyframes\n", 10 * decile, keyframes);
   });
+  done = true;
+  for (std::thread& thread : busy) thread.join();
   if (!result.ok()) return Fail(2, result.status());
 
   const std::vector<PlanningEventRecord>& events = result->planning_events;
   std::printf("%5s %8s %8s %11s %10s %6s %8s %8s %8s %12s %12s\n", "event", "keyframe", "path_m",
               "propagated", "processed", "iters", "total_s", "best_s", "action", "predicted_U",
               "actual_U");
-  std::vector<double> total, to_best, rates;
+  std::vector<double> total, to_best, rates, overruns, iteration_seconds;
   int timed_out = 0;
   for (size_t e = 0; e < events.size(); ++e) {
     const PlanningEventRecord& event = events[e];
@@ -80,6 +93,8 @@ int Main() {
     if (revisit) to_best.push_back(event.seconds_to_best);
     if (event.total_seconds > 0.0) rates.push_back(event.candidates_propagated / event.total_seconds);
     timed_out += event.timed_out ? 1 : 0;
+    if (event.timed_out) overruns.push_back(event.total_seconds - 1e-3 * scenario->budget_ms);
+    if (event.iterations > 0) iteration_seconds.push_back(event.total_seconds / event.iterations);
   }
   const double median_total = survey::Median(total);
   const double median_to_best = survey::Median(to_best);
@@ -87,6 +102,18 @@ int Main() {
   std::printf("%zu events (%d ended by the time budget, %zu revisits): median total %.3f s, "
               "median time to best (revisits) %.3f s, median %.0f candidates propagated per s\n",
               events.size(), timed_out, to_best.size(), median_total, median_to_best, median_rate);
+
+  std::sort(overruns.begin(), overruns.end());
+  auto quantile = [&overruns](double q) {
+    return overruns.empty() ? NAN : overruns[static_cast<size_t>(q * (overruns.size() - 1) + 0.5)];
+  };
+  if (!overruns.empty()) {
+    std::printf("overrun of the %.0f ms budget over the %zu events it ended (%d busy threads): "
+                "min %.1f ms, median %.1f, p90 %.1f, p99 %.1f, max %.1f; median iteration %.1f ms\n",
+                scenario->budget_ms, overruns.size(), FLAGS_busy_threads, 1e3 * overruns.front(),
+                1e3 * quantile(0.5), 1e3 * quantile(0.9), 1e3 * quantile(0.99),
+                1e3 * overruns.back(), 1e3 * survey::Median(iteration_seconds));
+  }
 
   if (!FLAGS_json.empty()) {
     JsonWriter json;
@@ -99,6 +126,10 @@ int Main() {
         .Key("median_seconds_to_best").Double(median_to_best)
         .Key("median_candidates_per_second").Double(median_rate)
         .Key("timed_out").Int(timed_out)
+        .Key("busy_threads").Int(FLAGS_busy_threads)
+        .Key("overrun_seconds").BeginArray();
+    for (double overrun : overruns) json.Double(overrun);
+    json.EndArray()
         .Key("events").BeginArray();
     for (const PlanningEventRecord& event : events) {
       json.BeginObject()

@@ -178,6 +178,7 @@ Status RrgPlanner::Iterate() {
     neighbours.push_back(v);
   }
   for (int v : neighbours) {
+    if (Interrupted()) return Status::Ok();  // the candidates queued so far wait for the next call
     OASIS_RETURN_IF_ERROR(Connect(v, added, /*on_chain=*/false));
     OASIS_RETURN_IF_ERROR(Connect(added, v, /*on_chain=*/false));
   }
@@ -186,6 +187,7 @@ Status RrgPlanner::Iterate() {
 
 Status RrgPlanner::ProcessQueue() {
   while (!queue_.empty()) {
+    if (Interrupted()) return Status::Ok();  // the rest stays queued
     const QueueItem item = queue_.front();
     queue_.pop_front();
     ++stats_.candidates_processed;
@@ -196,9 +198,15 @@ Status RrgPlanner::ProcessQueue() {
     }
     // Copy: propagation may add edges to no vertex, but candidates_ may grow (references move).
     const std::vector<int> out_edges = roadmap_.vertex(candidates_[item.candidate].vertex).out_edges;
-    for (int edge : out_edges) {
+    for (size_t k = 0; k < out_edges.size(); ++k) {
       if (candidates_[item.candidate].pruned) break;
-      OASIS_RETURN_IF_ERROR(Propagate(item.candidate, edge));
+      if (Interrupted()) {  // the candidate's remaining edges go back on the queue
+        for (size_t rest = out_edges.size(); rest-- > k;) {
+          queue_.push_front({item.candidate, out_edges[rest]});
+        }
+        return Status::Ok();
+      }
+      OASIS_RETURN_IF_ERROR(Propagate(item.candidate, out_edges[k]));
     }
   }
   return Status::Ok();
@@ -361,11 +369,16 @@ StatusOr<PlanResult> RrgPlanner::Solve(const TerminationCondition& condition) {
   }
   int iterations = 0;
   std::string reason;
+  running_ = &running;
   while ((reason = running.Reason(iterations)).empty()) {
     const Status iterated = Iterate();
-    if (!iterated.ok()) return failed(iterated);
+    if (!iterated.ok()) {
+      running_ = nullptr;
+      return failed(iterated);
+    }
     ++iterations;
   }
+  running_ = nullptr;
   stats_.iterations += iterations;
   stats_.vertices = roadmap_.num_vertices();
   stats_.edges = roadmap_.num_edges();

@@ -75,6 +75,13 @@ bool TerminationCondition::ShouldStop(int iterations_done) const {
   return !Reason(iterations_done).empty();
 }
 
+bool TerminationCondition::Interrupted() const {
+  for (const std::atomic<bool>* flag : stop_flags_) {
+    if (flag->load(std::memory_order_relaxed)) return true;
+  }
+  return time_budget_ && Clock::now() - start_ >= *time_budget_;
+}
+
 std::string TerminationCondition::Reason(int iterations_done) const {
   for (const std::atomic<bool>* flag : stop_flags_) {
     if (flag->load(std::memory_order_relaxed)) return "external stop";

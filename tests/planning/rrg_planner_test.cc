@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 
 #include "testing/survey_fixture.h"
 
@@ -175,6 +176,37 @@ TEST(RrgPlannerTest, ExternalStopAndTimeBudgetReturnTheBestSoFar) {
       {TerminationCondition::TimeBudgetMilliseconds(1), TerminationCondition::Iterations(100000)}));
   ASSERT_TRUE(timed.ok());
   EXPECT_EQ(timed->status, PlannerStatus::kTimeout);
+}
+
+// Short time slices interrupt iterations midway (their work stays queued); every slice must still
+// give a whole plan, and later calls must go on from there.
+TEST(RrgPlannerTest, InterruptedSlicesGoOnWhereTheyStopped) {
+  auto fixture = MakeSurveyFixture();
+  RrgPlanner planner(SmallEventOptions());
+  ASSERT_TRUE(planner.Setup(fixture->problem).ok());
+  int iterations = 0;
+  int candidates = 0;
+  for (int slice = 0; slice < 20; ++slice) {
+    auto result = planner.Solve(TerminationCondition::TimeBudgetMilliseconds(2));
+    ASSERT_TRUE(result.ok()) << result.status().ToString();
+    EXPECT_EQ(result->status, PlannerStatus::kTimeout);
+    EXPECT_TRUE(std::isfinite(result->predicted_uncertainty) && result->predicted_uncertainty > 0);
+    EXPECT_FALSE(result->path.empty());
+    EXPECT_GE(result->stats.iterations, iterations);
+    EXPECT_GE(planner.candidates().size(), candidates);
+    iterations = result->stats.iterations;
+    candidates = planner.candidates().size();
+  }
+  auto finished = planner.Solve(TerminationCondition::Iterations(3));
+  ASSERT_TRUE(finished.ok()) << finished.status().ToString();
+  EXPECT_EQ(finished->status, PlannerStatus::kIterationsDone);
+  EXPECT_EQ(finished->stats.iterations, iterations + 3);
+  for (int c = 0; c < planner.candidates().size(); ++c) {
+    const Candidate& candidate = planner.candidates()[c];
+    if (!candidate.pruned) {
+      EXPECT_TRUE(std::isfinite(candidate.uncertainty)) << "candidate " << c;
+    }
+  }
 }
 
 TEST(RrgPlannerTest, RevisitsThroughTheSalientRegionNearTheThreshold) {

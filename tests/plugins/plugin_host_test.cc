@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "oasis/core/pose_graph.h"
 #include "oasis/core/snapshot_builder.h"
 
 namespace oasis {
@@ -178,6 +179,57 @@ TEST_F(PluginHostTest, ThrowingPluginIsDisabledWhileAnotherKeepsReceiving) {
   EXPECT_EQ(std::count(log.begin(), log.end(), "thrower.Stop"), 0);
   EXPECT_EQ(std::count(log.begin(), log.end(), "steady.OnSnapshot4"), 1);
   EXPECT_EQ(std::count(log.begin(), log.end(), "steady.Stop"), 1);
+}
+
+// Throws from its second snapshot on, like a plugin with a bug that the data trigger.
+class BrittlePlugin : public Plugin {
+ public:
+  std::string name() const override { return "brittle"; }
+  Status Initialize(const PluginConfig&) override { return Status::Ok(); }
+  Status Start() override { return Status::Ok(); }
+  Status OnSnapshot(std::shared_ptr<const InformationSnapshot>) override {
+    if (++snapshots_ >= 2) throw std::out_of_range("index 7 out of range");
+    return Status::Ok();
+  }
+  Status Stop() override { return Status::Ok(); }
+
+ private:
+  int snapshots_ = 0;
+};
+
+// The robot's loop: optimize, snapshot, dispatch. A plugin that throws is disabled with its
+// reason while the backend goes on optimizing a growing graph and the other plugins keep
+// receiving its snapshots.
+TEST_F(PluginHostTest, AThrowingPluginLeavesTheBackendOptimizing) {
+  PluginHost host;
+  ASSERT_TRUE(host.Add(std::make_unique<BrittlePlugin>(), PluginConfig()).ok());
+  ASSERT_TRUE(host.Add(Make("steady"), PluginConfig()).ok());
+  ASSERT_TRUE(host.StartAll().ok());
+  PoseGraph graph;
+  const Pose3 step(Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Quaterniond::Identity());
+  ASSERT_TRUE(graph.AddNode(0, Pose3()).ok());
+  ASSERT_TRUE(graph.AddPrior(0, Pose3(), Matrix6d::Identity() * 1e4).ok());
+  for (int k = 1; k <= 5; ++k) {
+    // A drifted guess; odometry says 1 m along x.
+    ASSERT_TRUE(graph.AddNode(k, Pose3(Eigen::Vector3d(1.1 * k, 0.05 * k, 0.0),
+                                       Eigen::Quaterniond::Identity()))
+                    .ok());
+    ASSERT_TRUE(graph.AddRelativePose(k - 1, k, step, Matrix6d::Identity() * 100.0).ok());
+    auto solved = graph.Optimize();
+    ASSERT_TRUE(solved.ok()) << "after keyframe " << k << ": " << solved.status().ToString();
+    auto estimate = graph.Estimate(k);
+    ASSERT_TRUE(estimate.ok());
+    EXPECT_NEAR(estimate->translation.x(), k, 1e-6) << "keyframe " << k;
+    auto snapshot = graph.TakeSnapshot();
+    ASSERT_TRUE(snapshot.ok());
+    host.Dispatch(*snapshot);
+  }
+  const std::vector<PluginState> states = host.states();
+  EXPECT_FALSE(states[0].enabled);
+  EXPECT_EQ(states[0].failure, "OnSnapshot: INTERNAL: threw: index 7 out of range");
+  EXPECT_TRUE(states[1].enabled);
+  EXPECT_EQ(states[1].snapshots_delivered, 5);
+  EXPECT_EQ(host.num_enabled(), 1);
 }
 
 TEST_F(PluginHostTest, NonStdExceptionAndErrorStatusDisable) {

@@ -339,6 +339,17 @@ TEST(ScenarioFile, ValidateErrorsComeThrough) {
   EXPECT_EQ(parsed.status().message().rfind("bad.scenario: ", 0), 0u) << parsed.status().message();
   EXPECT_NE(parsed.status().message().find("patch 1"), std::string::npos) << parsed.status().message();
 
+  parsed = Parse("false_registration_rate = 1.5\n", "bad.scenario");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.status().message().find("'false_registration_rate' must be in [0, 1], got 1.5"),
+            std::string::npos)
+      << parsed.status().message();
+  parsed = Parse("screen_registrations = 2\n", "bad.scenario");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.status().message().find("'screen_registrations' must be 0 or 1, got 2"),
+            std::string::npos)
+      << parsed.status().message();
+
   parsed = Parse("max_edge = 4\n", "bad.scenario");  // near_radius 3 < max_edge
   ASSERT_FALSE(parsed.ok());
   EXPECT_NE(parsed.status().message().find("near_radius"), std::string::npos) << parsed.status().message();

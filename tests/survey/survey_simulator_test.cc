@@ -56,6 +56,30 @@ TEST(SurveySimulatorTest, SameSeedSameSurveyOtherSeedOtherNoise) {
   EXPECT_NE(a.keyframes.back().true_position, c.keyframes.back().true_position);
 }
 
+// One registration in five a false match, on the DET survey of basin-band (many loop closures):
+// without screening the map takes them in (or breaks: SLAM stops with an error); with it, none
+// gets in and the trajectory stays within centimetres.
+TEST(SurveySimulatorTest, ScreeningKeepsFalseRegistrationsOut) {
+  Scenario scenario = ValueOrDie(BuiltinScenario("basin-band"));
+  scenario.false_registration_rate = 0.2;
+  scenario.screen_registrations = 0;
+  auto unscreened = ValueOrDie(SurveySimulator::Create(scenario, Strategy::kDeterministic, 1))->Run();
+  if (unscreened.ok()) {
+    EXPECT_GT(unscreened->Summarize().false_loop_closures, 0);
+    EXPECT_EQ(unscreened->Summarize().rejected_registrations, 0);
+  }
+  scenario.screen_registrations = 1;
+  const SurveyResult screened = Simulate(scenario, Strategy::kDeterministic, 1);
+  const SurveySummary summary = screened.Summarize();
+  EXPECT_EQ(summary.false_loop_closures, 0);
+  EXPECT_GT(summary.rejected_registrations, 0);
+  EXPECT_GT(summary.loop_closures, 50);
+  EXPECT_LT(summary.final_rmse_m, 0.15);
+  int false_matches = 0;
+  for (const RegistrationRecord& r : screened.registrations) false_matches += r.false_match;
+  EXPECT_GT(false_matches, 5);  // they were there to refuse
+}
+
 TEST(SurveySimulatorTest, OpenLoopFollowsThePolicyOnly) {
   const Scenario scenario = SmallScenario();
   const SurveyResult result = Simulate(scenario, Strategy::kOpenLoop, 1);

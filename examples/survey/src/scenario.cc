@@ -78,6 +78,10 @@ Status Scenario::Validate() const {
              registration_midpoint >= 0.0 && registration_midpoint <= 1.0, "in [0, 1]")
       .Check("registration_steepness", registration_steepness, registration_steepness > 0.0, "> 0")
       .Check("links_per_keyframe", links_per_keyframe, links_per_keyframe >= 0, ">= 0")
+      .Check("false_registration_rate", false_registration_rate,
+             false_registration_rate >= 0.0 && false_registration_rate <= 1.0, "in [0, 1]")
+      .Check("screen_registrations", screen_registrations,
+             screen_registrations == 0 || screen_registrations == 1, "0 or 1")
       .Check("depth_sigma", depth_sigma, depth_sigma > 0.0, "> 0")
       .Check("attitude_sigma", attitude_sigma, attitude_sigma > 0.0, "> 0")
       .Check("threshold", threshold, threshold > 0.0, "> 0")

@@ -60,6 +60,8 @@ const std::vector<Key>& Keys() {
       Real("registration_midpoint", &Scenario::registration_midpoint),
       Real("registration_steepness", &Scenario::registration_steepness),
       Integer("links_per_keyframe", &Scenario::links_per_keyframe),
+      Real("false_registration_rate", &Scenario::false_registration_rate),
+      Integer("screen_registrations", &Scenario::screen_registrations, "SLAM"),
       Special("odometry_sigma", KeyType::kOdometrySigma, "Sensor noise (1 sigma)"),
       Real("depth_sigma", &Scenario::depth_sigma),
       Real("attitude_sigma", &Scenario::attitude_sigma),

@@ -12,6 +12,10 @@ namespace {
 
 // The prior anchoring the first keyframe: 1 mm and 1 mrad.
 constexpr double kStartSigma = 1e-3;
+// Screening registrations: the 99.9 % quantile of χ² with 5 degrees of freedom, and the Cauchy
+// loss's scale (whitened units) for the registrations that pass.
+constexpr double kChiSquare5Dof999 = 20.515;
+constexpr double kRegistrationLossScale = 3.0;
 
 template <int N>
 Eigen::Matrix<double, N, N> InformationOf(const Eigen::Matrix<double, N, 1>& sigmas) {
@@ -95,11 +99,43 @@ StatusOr<std::vector<NodeId>> SlamSession::ProposeLinks(NodeId current,
   return links;
 }
 
-Status SlamSession::AddRegistration(NodeId target, NodeId current,
-                                    const CameraRegistrationMeasurement& measurement) {
+StatusOr<bool> SlamSession::AddRegistration(NodeId target, NodeId current,
+                                            const CameraRegistrationMeasurement& measurement) {
   OASIS_ASSIGN_OR_RETURN(CameraRegistrationFactor factor,
                          CameraRegistrationFactor::Create(measurement, registration_information_, T_v_c_));
-  return graph_.AddFactor(std::make_shared<CameraRegistrationFactor>(factor), {target, current}).status();
+  const bool screen = scenario_.screen_registrations != 0;
+  if (screen) {
+    OASIS_ASSIGN_OR_RETURN(const bool consistent, Consistent(factor, target, current));
+    if (!consistent) return false;
+  }
+  const RobustLoss loss = screen ? RobustLoss::Cauchy(kRegistrationLossScale) : RobustLoss::None();
+  OASIS_RETURN_IF_ERROR(
+      graph_.AddFactor(std::make_shared<CameraRegistrationFactor>(factor), {target, current}, loss)
+          .status());
+  return true;
+}
+
+StatusOr<bool> SlamSession::Consistent(const CameraRegistrationFactor& factor, NodeId target,
+                                       NodeId current) {
+  OASIS_ASSIGN_OR_RETURN(const Pose3 a, Estimate(target));
+  OASIS_ASSIGN_OR_RETURN(const Pose3 b, Estimate(current));
+  const Pose3* poses[2] = {&a, &b};
+  constexpr int kRows = 5;  // CameraRegistrationFactor::residual_dimension()
+  Eigen::Matrix<double, kRows, 1> residual;
+  Eigen::Matrix<double, kRows, kPoseTangentSize, Eigen::RowMajor> J_a, J_b;
+  double* jacobians[2] = {J_a.data(), J_b.data()};
+  if (!factor.Evaluate(poses, residual.data(), jacobians)) {
+    return NumericalFailureError("registration of keyframes " + std::to_string(target) + " and " +
+                                 std::to_string(current) + " cannot be evaluated at the estimate");
+  }
+  OASIS_ASSIGN_OR_RETURN(const CovarianceRecovery* covariance, Covariance());
+  OASIS_ASSIGN_OR_RETURN(const Eigen::MatrixXd joint, covariance->JointMarginal({target, current}));
+  Eigen::Matrix<double, kRows, 2 * kPoseTangentSize> J;
+  J << J_a, J_b;
+  const Eigen::Matrix<double, kRows, kRows> innovation =
+      Eigen::Matrix<double, kRows, kRows>::Identity() + J * joint * J.transpose();
+  const double squared_distance = residual.dot(innovation.ldlt().solve(residual));
+  return squared_distance <= kChiSquare5Dof999;
 }
 
 Status SlamSession::Optimize() {

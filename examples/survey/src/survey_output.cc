@@ -23,6 +23,8 @@ void WriteSummaryFields(const SurveySummary& summary, JsonWriter* json) {
   json->Key("exploration_max_uncertainty_fraction").Double(summary.exploration_max_uncertainty_fraction);
   json->Key("final_uncertainty_fraction").Double(summary.final_uncertainty_fraction);
   json->Key("loop_closures").Int(summary.loop_closures);
+  json->Key("false_loop_closures").Int(summary.false_loop_closures);
+  json->Key("rejected_registrations").Int(summary.rejected_registrations);
   json->Key("revisits").Int(summary.revisits);
   json->Key("keyframes").Int(summary.keyframes);
   json->Key("final_rmse_m").Double(summary.final_rmse_m);
@@ -40,6 +42,9 @@ SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries) {
   m.exploration_max_uncertainty_fraction = median_of(&SurveySummary::exploration_max_uncertainty_fraction);
   m.final_uncertainty_fraction = median_of(&SurveySummary::final_uncertainty_fraction);
   m.loop_closures = static_cast<int>(std::lround(median_of(&SurveySummary::loop_closures)));
+  m.false_loop_closures = static_cast<int>(std::lround(median_of(&SurveySummary::false_loop_closures)));
+  m.rejected_registrations =
+      static_cast<int>(std::lround(median_of(&SurveySummary::rejected_registrations)));
   m.revisits = static_cast<int>(std::lround(median_of(&SurveySummary::revisits)));
   m.keyframes = static_cast<int>(std::lround(median_of(&SurveySummary::keyframes)));
   m.final_rmse_m = median_of(&SurveySummary::final_rmse_m);

@@ -12,7 +12,13 @@ SurveySummary SurveyResult::Summarize() const {
   summary.threshold = threshold;
   summary.keyframes = static_cast<int>(keyframes.size());
   summary.revisits = static_cast<int>(revisits.size());
-  for (const RegistrationRecord& registration : registrations) summary.loop_closures += registration.success;
+  for (const RegistrationRecord& registration : registrations) {
+    if (!registration.success) continue;
+    summary.rejected_registrations += registration.rejected;
+    if (registration.rejected) continue;
+    ++summary.loop_closures;
+    summary.false_loop_closures += registration.false_match;
+  }
   if (keyframes.empty()) return summary;
   summary.path_length_m = keyframes.back().path_length;
   summary.final_uncertainty_fraction = keyframes.back().uncertainty / threshold;

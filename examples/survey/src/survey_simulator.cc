@@ -66,6 +66,8 @@ class SurveySimulator::Impl {
   StatusOr<bool> StepTo(const Eigen::Vector3d& target, Mode mode);
   // The registrations SLAM tries for the newest keyframe (of true saliency `true_saliency`).
   Status AttemptRegistrations(NodeId id, double true_saliency);
+  StatusOr<CameraRegistrationMeasurement> Measure(const Pose3& T_target);
+  StatusOr<CameraRegistrationMeasurement> FalseMatch(const Pose3& T_target);
   // The strategy's decision at the current exploring keyframe; may fill route_.
   Status Decide();
   Status PlanProposed(NodeId current);
@@ -226,6 +228,33 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
   return true;
 }
 
+// What a registration of the current keyframe with `T_target` measures: the true 5-DOF relation
+// plus the scenario's noise.
+StatusOr<CameraRegistrationMeasurement> SurveySimulator::Impl::Measure(const Pose3& T_target) {
+  OASIS_ASSIGN_OR_RETURN(CameraRegistrationMeasurement measurement,
+                         CameraRegistrationFactor::Predict(T_target, T_true_, T_v_c_));
+  const auto& sigma = scenario_.registration_sigma;
+  measurement.azimuth += Gaussian(sigma[0]);
+  measurement.elevation = std::clamp(measurement.elevation + Gaussian(sigma[1]), -M_PI / 2, M_PI / 2);
+  measurement.R_ca_cb =
+      (measurement.R_ca_cb * ExpQuaternion(Eigen::Vector3d(Gaussian(sigma[2]), Gaussian(sigma[2]),
+                                                           Gaussian(sigma[2]))))
+          .normalized();
+  return measurement;
+}
+
+// A false match: a bearing anywhere and a rotation up to 0.5 rad away from the true one.
+StatusOr<CameraRegistrationMeasurement> SurveySimulator::Impl::FalseMatch(const Pose3& T_target) {
+  OASIS_ASSIGN_OR_RETURN(CameraRegistrationMeasurement measurement,
+                         CameraRegistrationFactor::Predict(T_target, T_true_, T_v_c_));
+  measurement.azimuth = M_PI * (2.0 * uniform_(rng_) - 1.0);
+  measurement.elevation = std::asin(2.0 * uniform_(rng_) - 1.0);
+  const Eigen::Vector3d axis =
+      Eigen::Vector3d(Gaussian(1.0), Gaussian(1.0), Gaussian(1.0)).normalized();
+  measurement.R_ca_cb = (measurement.R_ca_cb * ExpQuaternion(0.5 * uniform_(rng_) * axis)).normalized();
+  return measurement;
+}
+
 Status SurveySimulator::Impl::AttemptRegistrations(NodeId id, double true_saliency) {
   bool closed = false;
   OASIS_ASSIGN_OR_RETURN(const std::vector<NodeId> targets, slam_.ProposeLinks(id, path_lengths_));
@@ -237,24 +266,25 @@ Status SurveySimulator::Impl::AttemptRegistrations(NodeId id, double true_salien
                          baseline >= kMinimumRegistrationBaseline;
     const double p = overlap ? world_.RegistrationProbability(target_record.true_saliency, true_saliency) : 0.0;
     const bool success = uniform_(rng_) < p;
-    result_.registrations.push_back({target, id, success});
+    RegistrationRecord record{target, id, success};
     const double measured_current = slam_.graph().Metadata(id)->local_saliency;
     if (plugin_ != nullptr) {
       OASIS_RETURN_IF_ERROR(
           plugin_->RecordRegistrationAttempt(target_record.measured_saliency, measured_current, success));
     }
     OASIS_RETURN_IF_ERROR(pdn_link_model_.RecordAttempt(target_record.measured_saliency, measured_current, success));
-    if (!success) continue;
-    OASIS_ASSIGN_OR_RETURN(CameraRegistrationMeasurement measurement,
-                           CameraRegistrationFactor::Predict(T_target, T_true_, T_v_c_));
-    const auto& sigma = scenario_.registration_sigma;
-    measurement.azimuth += Gaussian(sigma[0]);
-    measurement.elevation = std::clamp(measurement.elevation + Gaussian(sigma[1]), -M_PI / 2, M_PI / 2);
-    measurement.R_ca_cb =
-        (measurement.R_ca_cb * ExpQuaternion(Eigen::Vector3d(Gaussian(sigma[2]), Gaussian(sigma[2]),
-                                                             Gaussian(sigma[2]))))
-            .normalized();
-    OASIS_RETURN_IF_ERROR(slam_.AddRegistration(target, id, measurement));
+    if (!success) {
+      result_.registrations.push_back(record);
+      continue;
+    }
+    record.false_match = scenario_.false_registration_rate > 0.0 &&
+                         uniform_(rng_) < scenario_.false_registration_rate;
+    OASIS_ASSIGN_OR_RETURN(const CameraRegistrationMeasurement measurement,
+                           record.false_match ? FalseMatch(T_target) : Measure(T_target));
+    OASIS_ASSIGN_OR_RETURN(const bool added, slam_.AddRegistration(target, id, measurement));
+    record.rejected = !added;
+    result_.registrations.push_back(record);
+    if (!added) continue;
     closed = true;
     ++closures_;
   }

@@ -9,10 +9,12 @@
 // pose, take the lowest cost (preferring U ≤ U_upper); revisit only if that beats continuing to
 // explore along the look-ahead chain.
 //
-// Contract (OMPL's): Setup(problem), then Solve(termination) — anytime, polled once per
-// iteration; a time budget that runs out gives the best plan so far with status kTimeout. Solve
-// may be called again to continue; Clear() forgets the event. The same seed and iteration budget
-// give the same plan.
+// Contract (OMPL's): Setup(problem), then Solve(termination) — anytime; a time budget that runs
+// out gives the best plan so far with status kTimeout. The time budget and the stop flag are
+// polled before every edge the roadmap makes and every candidate the queue propagates, so an
+// event overruns its budget by at most one of those (an interrupted iteration leaves its
+// remaining work queued); the iteration budget counts whole iterations. Solve may be called again
+// to continue; Clear() forgets the event. The same seed and iteration budget give the same plan.
 #pragma once
 
 #include <cstdint>
@@ -130,6 +132,8 @@ class RrgPlanner {
   void UpdateBest(int candidate);
   PlanResult MakeResult(PlannerStatus status) const;
   double ElapsedSeconds() const;
+  // The running Solve's time budget is spent or its stop flag raised (never during Initialize).
+  bool Interrupted() const { return running_ != nullptr && running_->Interrupted(); }
 
   RrgPlannerOptions options_;
   std::unique_ptr<PlanningProblem> problem_;
@@ -151,6 +155,7 @@ class RrgPlanner {
   double max_cost_ = 0.0;        // ComputeMaxCost: exploring's cost
   PlannerStats stats_;
   TerminationCondition::Clock::time_point solve_start_;
+  const TerminationCondition* running_ = nullptr;  // during Solve's iterations
   double seconds_before_solve_ = 0.0;  // time spent in earlier Solve calls of this event
 };
 

@@ -36,6 +36,9 @@ class TerminationCondition {
   void Start();
   // True when the loop must stop after `iterations_done` iterations.
   bool ShouldStop(int iterations_done) const;
+  // True when the time budget is spent or a stop flag is raised: what may end an iteration midway
+  // (the iteration budget counts whole iterations only).
+  bool Interrupted() const;
   // "iterations", "time budget" or "external stop": which part stopped it ("" if none).
   std::string Reason(int iterations_done) const;
 

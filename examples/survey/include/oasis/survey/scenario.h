@@ -71,6 +71,16 @@ struct Scenario {
   // Registrations SLAM attempts per new keyframe (the nearest overlapping past keyframes, by the
   // SLAM estimate, at least 2·footprint of path back); also the planner's n_plink. ≥ 0.
   int links_per_keyframe = 2;
+  // The fraction of successful registrations that are false matches: the attempt reports
+  // success with a wrong measurement (a random bearing and a rotation up to 0.5 rad off).
+  // [0, 1], default 0. Drawn only when > 0, so 0 leaves every other random draw as it was.
+  double false_registration_rate = 0.0;
+
+  // --- SLAM ---
+  // 1: SLAM screens each registration before adding it — a χ² test (5 DOF, 99.9 %) of its
+  // innovation against the current estimate and its covariance — and gives the ones it keeps a
+  // Cauchy loss (scale 3σ). 0 (default): every registration is added as measured.
+  int screen_registrations = 0;
 
   // --- Sensor noise (1σ) ---
   // Odometry per Δd of travel: x, y, z (m), roll, pitch, yaw (rad), in the vehicle frame; a step

@@ -44,8 +44,10 @@ class SlamSession {
   // salient (by measured S_L) first, at most links_per_keyframe of them.
   // path_lengths[id]: metres travelled when keyframe id was taken (InvalidArgument if too short).
   StatusOr<std::vector<NodeId>> ProposeLinks(NodeId current, const std::vector<double>& path_lengths) const;
-  Status AddRegistration(NodeId target, NodeId current,
-                         const CameraRegistrationMeasurement& measurement);
+  // Adds a registration that succeeded; false when the scenario's screening refused it
+  // (Scenario::screen_registrations: its χ² test against the current estimate failed).
+  StatusOr<bool> AddRegistration(NodeId target, NodeId current,
+                                 const CameraRegistrationMeasurement& measurement);
   // Re-optimizes the graph from the current estimate.
   Status Optimize();
 
@@ -63,6 +65,10 @@ class SlamSession {
   const Matrix6d& odometry_information() const { return odometry_information_; }
 
  private:
+  // Whether the registration agrees with the current estimate: d² = rᵀ(I + JΣJᵀ)⁻¹r ≤ χ²₅(0.999),
+  // r and J the factor's whitened residual and Jacobian there, Σ the joint covariance of the two.
+  StatusOr<bool> Consistent(const CameraRegistrationFactor& factor, NodeId target, NodeId current);
+
   const World& world_;
   const Scenario& scenario_;
   Pose3 T_v_c_;

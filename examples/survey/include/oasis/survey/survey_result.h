@@ -30,7 +30,9 @@ struct KeyframeRecord {
 
 struct RegistrationRecord {
   NodeId target = 0, current = 0;
-  bool success = false;
+  bool success = false;       // the attempt reported success (a loop closure)
+  bool false_match = false;   // … with a wrong measurement (Scenario::false_registration_rate)
+  bool rejected = false;      // SLAM's screening refused it (Scenario::screen_registrations)
 };
 
 // One revisit the strategy decided on.
@@ -67,7 +69,9 @@ struct SurveySummary {
   double exploration_mean_uncertainty_fraction = 0.0;  // mean U/U_upper over exploring keyframes
   double exploration_max_uncertainty_fraction = 0.0;
   double final_uncertainty_fraction = 0.0;             // the last keyframe's U/U_upper
-  int loop_closures = 0;                               // successful registrations
+  int loop_closures = 0;                               // registrations SLAM added
+  int false_loop_closures = 0;                         // … of them false matches
+  int rejected_registrations = 0;                      // successes SLAM's screening refused
   int revisits = 0;
   int keyframes = 0;
   double threshold = 0.0;                              // U_upper, m-rad

@@ -1,0 +1,147 @@
+// bench_false_registrations: how false loop closures break the map, with and without SLAM's
+// screening (a χ² test of each registration against the current estimate, then a Cauchy loss).
+//
+//   bench_false_registrations [--scenario=basin-band | --scenario_file=F] [--strategy=det]
+//                             [--rates=0,0.05,0.1,0.2] [--seeds=1,2,3] [--json=OUT]
+//
+// For every rate of false matches among the successful registrations, and screening off and on,
+// it runs the survey over the seeds and prints the medians of the final trajectory error (RMS of
+// the final estimate's positions against the truth), of the loop closures SLAM added and how many
+// of them were false, and of the registrations the screening refused, and how many runs broke
+// (SLAM stopped with an error: the map became singular); the medians are over the runs that
+// finished. Same seed, same survey up
+// to the registrations: the rate draws only where it is > 0.
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "oasis/core/atomic_file.h"
+#include "oasis/examples/json_writer.h"
+#include "oasis/survey/scenario_choice.h"
+#include "oasis/survey/survey_output.h"
+#include "oasis/survey/survey_simulator.h"
+
+DEFINE_string(scenario, "", "built-in scenario (default basin-band)");
+DEFINE_string(scenario_file, "", "a scenario file instead of --scenario");
+DEFINE_string(strategy, "det", "open-loop, det, pdn or proposed (det closes the most loops)");
+DEFINE_string(rates, "0,0.05,0.1,0.2", "false-match rates among successful registrations");
+DEFINE_string(seeds, "1,2,3", "seeds");
+DEFINE_string(json, "", "write the table here (JSON)");
+
+namespace oasis::benchmarks {
+namespace {
+
+using survey::SurveySummary;
+
+int Fail(int code, const Status& status) {
+  std::fprintf(stderr, "bench_false_registrations: %s\n", status.ToString().c_str());
+  return code;
+}
+
+// A comma-separated list of numbers; InvalidArgument naming the flag and the item.
+StatusOr<std::vector<double>> ParseList(const std::string& text, const std::string& flag) {
+  std::vector<double> values;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) {
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0') {
+      return InvalidArgumentError("--" + flag + ": '" + item + "' is not a number");
+    }
+    values.push_back(value);
+  }
+  if (values.empty()) return InvalidArgumentError("--" + flag + " is empty");
+  return values;
+}
+
+struct Row {
+  double rate = 0.0;
+  bool screened = false;
+  SurveySummary median;
+};
+
+int Main() {
+  auto scenario = survey::ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
+  if (!scenario.ok()) return Fail(1, scenario.status());
+  const auto strategy = survey::ParseStrategy(FLAGS_strategy);
+  if (!strategy.ok()) return Fail(1, strategy.status().WithContext("--strategy"));
+  const auto rates = ParseList(FLAGS_rates, "rates");
+  if (!rates.ok()) return Fail(1, rates.status());
+  const auto seeds = ParseList(FLAGS_seeds, "seeds");
+  if (!seeds.ok()) return Fail(1, seeds.status());
+
+  std::vector<Row> rows;
+  std::vector<int> broken(2 * rates->size(), 0);  // per row: runs SLAM could not finish
+  for (double rate : *rates) {
+    for (int screened = 0; screened <= 1; ++screened) {
+      survey::Scenario variant = *scenario;
+      variant.false_registration_rate = rate;
+      variant.screen_registrations = screened;
+      if (const Status valid = variant.Validate(); !valid.ok()) return Fail(1, valid);
+      std::vector<SurveySummary> summaries;
+      for (double seed : *seeds) {
+        auto simulator = survey::SurveySimulator::Create(variant, *strategy, static_cast<unsigned>(seed));
+        if (!simulator.ok()) return Fail(1, simulator.status());
+        const auto result = (*simulator)->Run();
+        if (!result.ok()) {  // the map broke so badly that SLAM could not go on
+          std::fprintf(stderr, "  rate %.2f, screening %s, seed %.0f: broken: %s\n", rate,
+                       screened ? "on" : "off", seed, result.status().ToString().c_str());
+          ++broken[rows.size()];
+          continue;
+        }
+        summaries.push_back(result->Summarize());
+        const SurveySummary& s = summaries.back();
+        std::fprintf(stderr, "  rate %.2f, screening %s, seed %.0f: RMSE %.3f m, %d closures (%d false), %d refused\n",
+                     rate, screened ? "on" : "off", seed, s.final_rmse_m, s.loop_closures,
+                     s.false_loop_closures, s.rejected_registrations);
+      }
+      Row row{rate, screened == 1, survey::MedianSummary(summaries)};
+      if (summaries.empty()) row.median.final_rmse_m = std::numeric_limits<double>::quiet_NaN();
+      rows.push_back(row);
+    }
+  }
+
+  std::printf("%s, %s, medians over seeds %s\n", scenario->name.c_str(), FLAGS_strategy.c_str(),
+              FLAGS_seeds.c_str());
+  std::printf("%6s %10s %12s %9s %7s %8s %8s\n", "rate", "screening", "final_rmse_m", "closures",
+              "false", "refused", "broken");
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const Row& row = rows[r];
+    std::printf("%6.2f %10s %12.3f %9d %7d %8d %5d/%zu\n", row.rate, row.screened ? "on" : "off",
+                row.median.final_rmse_m, row.median.loop_closures, row.median.false_loop_closures,
+                row.median.rejected_registrations, broken[r], seeds->size());
+  }
+  std::printf("(broken: runs SLAM could not finish, its map singular; the medians are over the "
+              "runs that finished)\n");
+  if (!FLAGS_json.empty()) {
+    JsonWriter json;
+    json.BeginObject().Key("scenario").String(scenario->name).Key("strategy").String(FLAGS_strategy)
+        .Key("rows").BeginArray();
+    for (const Row& row : rows) {
+      json.BeginObject().Key("rate").Double(row.rate).Key("screening").Bool(row.screened)
+          .Key("broken_runs").Int(broken[&row - rows.data()]).Key("median");
+      json.BeginObject();
+      survey::WriteSummaryFields(row.median, &json);
+      json.EndObject().EndObject();
+    }
+    json.EndArray().EndObject();
+    const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    if (!written.ok()) return Fail(1, written);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace oasis::benchmarks
+
+int main(int argc, char** argv) {
+  gflags::SetUsageMessage("bench_false_registrations [--scenario=basin-band] [--rates=0,0.05,0.1,0.2]");
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  google::InitGoogleLogging(argv[0]);
+  return oasis::benchmarks::Main();
+}
