@@ -1,0 +1,43 @@
+# oasis_find_opencv(MODULES core imgproc ...): makes opencv_<module> a global imported target for
+# each module. Debian's split packages (libopencv-<module>-dev) ship headers and libraries but no
+# OpenCVConfig.cmake (only the libopencv-dev metapackage does), so when the config is missing the
+# modules are found by hand; `dependencies` lists what each one links to.
+function(oasis_find_opencv)
+  cmake_parse_arguments(ARG "" "" "MODULES" ${ARGN})
+  find_package(OpenCV 4 QUIET COMPONENTS ${ARG_MODULES})
+  if(OpenCV_FOUND)
+    foreach(module ${ARG_MODULES})
+      get_target_property(imported_global opencv_${module} IMPORTED_GLOBAL)
+      if(NOT imported_global)
+        set_target_properties(opencv_${module} PROPERTIES IMPORTED_GLOBAL TRUE)
+      endif()
+    endforeach()
+    return()
+  endif()
+  find_path(OASIS_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4)
+  if(NOT OASIS_OPENCV_INCLUDE_DIR)
+    message(FATAL_ERROR "OpenCV 4 not found: install libopencv-core-dev (scripts/setup does)")
+  endif()
+  set(dependencies_imgproc core)
+  set(dependencies_imgcodecs imgproc core)
+  set(dependencies_flann core)
+  set(dependencies_features2d flann imgproc core)
+  set(dependencies_calib3d features2d flann imgproc core)
+  foreach(module ${ARG_MODULES})
+    if(TARGET opencv_${module})
+      continue()
+    endif()
+    find_library(OASIS_OPENCV_${module}_LIBRARY opencv_${module})
+    if(NOT OASIS_OPENCV_${module}_LIBRARY)
+      message(FATAL_ERROR "OpenCV 4 library opencv_${module} not found: install "
+                          "libopencv-${module}-dev (scripts/setup does)")
+    endif()
+    add_library(opencv_${module} UNKNOWN IMPORTED GLOBAL)
+    set_target_properties(opencv_${module} PROPERTIES
+      IMPORTED_LOCATION ${OASIS_OPENCV_${module}_LIBRARY}
+      INTERFACE_INCLUDE_DIRECTORIES ${OASIS_OPENCV_INCLUDE_DIR})
+    foreach(dependency ${dependencies_${module}})
+      set_property(TARGET opencv_${module} APPEND PROPERTY INTERFACE_LINK_LIBRARIES opencv_${dependency})
+    endforeach()
+  endforeach()
+endfunction()

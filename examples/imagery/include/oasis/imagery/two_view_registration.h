@@ -1,0 +1,63 @@
+// Two-view registration of calibrated images (METHOD §1): ORB features matched with Lowe's ratio
+// test, then either
+//   essential   5-point RANSAC (cv::findEssentialMat) and pose recovery (cv::recoverPose): the
+//               5-DOF measurement of the factor — the baseline's azimuth and elevation in camera
+//               a, and the rotation R_ca_cb (docs/conventions.md) — with a covariance estimate;
+//   homography  a planar scene (cv::findHomography, RANSAC): H mapping image a's pixels to b's.
+// Success is decided by the RANSAC inliers. Images that do not overlap (too few matches or
+// inliers) give success = false with the reason; bad input gives an error naming it.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "oasis/core/status.h"
+
+namespace oasis::imagery {
+
+struct CameraIntrinsics {
+  double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;  // pixels
+  // InvalidArgument naming the field: focal lengths must be > 0 and finite, the principal point
+  // inside a width × height image.
+  Status Validate(int width, int height) const;
+  // A guess for an uncalibrated image: f = the larger side, principal point at the centre.
+  static CameraIntrinsics Guess(int width, int height);
+};
+
+enum class RegistrationModel { kEssential, kHomography };
+const char* ToString(RegistrationModel model);
+StatusOr<RegistrationModel> ParseRegistrationModel(const std::string& name);  // "essential" | "homography"
+
+struct RegistrationOptions {
+  RegistrationModel model = RegistrationModel::kEssential;
+  int max_features = 3000;        // ORB keypoints per image, ≥ 8
+  double ratio = 0.8;             // Lowe's ratio test, (0, 1)
+  double ransac_pixels = 1.5;     // inlier threshold, pixels, > 0
+  int min_inliers = 30;           // success needs at least this many, ≥ 5
+  Status Validate() const;        // names the field
+};
+
+struct TwoViewRegistration {
+  bool success = false;
+  std::string reason;             // why not, when unsuccessful
+  int matches = 0;                // after the ratio test
+  int inliers = 0;
+  // Essential: the measurement and its covariance (azimuth, elevation, rotation vector), rad².
+  double azimuth = 0.0, elevation = 0.0;
+  Eigen::Quaterniond R_ca_cb = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d roll_pitch_yaw = Eigen::Vector3d::Zero();  // of R_ca_cb, ZYX
+  Eigen::Matrix<double, 5, 5> covariance = Eigen::Matrix<double, 5, 5>::Zero();
+  // Homography: image a → image b, pixels.
+  Eigen::Matrix3d homography = Eigen::Matrix3d::Identity();
+};
+
+// Registers image b against image a (8-bit, grayscale or colour, the same size). InvalidArgument
+// for empty images, different sizes, invalid intrinsics or options (naming what is wrong).
+StatusOr<TwoViewRegistration> RegisterImages(const cv::Mat& a, const cv::Mat& b,
+                                             const CameraIntrinsics& intrinsics,
+                                             const RegistrationOptions& options = {});
+
+}  // namespace oasis::imagery

@@ -1,0 +1,88 @@
+// oasis_register: two-view registration of two images (README.md at the top: Programs).
+//
+//   oasis_register --a=IMG --b=IMG [--fx= --fy= --cx= --cy=] --model=essential|homography [--json=OUT]
+//
+// Prints and writes `success`, `inliers`, `matches` and, for essential, `azimuth`, `elevation`,
+// `roll`, `pitch`, `yaw` (rad: camera b's baseline direction and rotation in camera a), for
+// homography `homography` (3×3 row-major, a's pixels to b's). Without intrinsics, f = the larger
+// image side and the principal point at the centre. Exit codes: 0 ran (registered or not), 1 bad
+// input (a missing or unreadable image, different sizes, bad intrinsics or flags).
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include <cstdio>
+
+#include "oasis/core/atomic_file.h"
+#include "oasis/examples/json_writer.h"
+#include "oasis/imagery/image_saliency.h"
+#include "oasis/imagery/two_view_registration.h"
+
+DEFINE_string(a, "", "first image");
+DEFINE_string(b, "", "second image");
+DEFINE_double(fx, 0.0, "focal length x, pixels (0: guess)");
+DEFINE_double(fy, 0.0, "focal length y, pixels (0: guess)");
+DEFINE_double(cx, -1.0, "principal point x, pixels (-1: guess)");
+DEFINE_double(cy, -1.0, "principal point y, pixels (-1: guess)");
+DEFINE_string(model, "essential", "essential or homography");
+DEFINE_string(json, "", "write the result here");
+
+namespace {
+
+int Fail(const oasis::Status& status) {
+  std::fprintf(stderr, "oasis_register: %s\n", status.ToString().c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gflags::SetUsageMessage("oasis_register --a=IMG --b=IMG --model=essential|homography [--json=OUT]");
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  google::InitGoogleLogging(argv[0]);
+  using namespace oasis::imagery;
+  if (FLAGS_a.empty() || FLAGS_b.empty()) return Fail(oasis::InvalidArgumentError("--a and --b are required"));
+  const auto model = ParseRegistrationModel(FLAGS_model);
+  if (!model.ok()) return Fail(model.status().WithContext("--model"));
+  const auto a = ReadGrayImage(FLAGS_a);
+  if (!a.ok()) return Fail(a.status());
+  const auto b = ReadGrayImage(FLAGS_b);
+  if (!b.ok()) return Fail(b.status());
+  CameraIntrinsics intrinsics = CameraIntrinsics::Guess(a->cols, a->rows);
+  if (FLAGS_fx != 0.0) intrinsics.fx = FLAGS_fx;
+  if (FLAGS_fy != 0.0) intrinsics.fy = FLAGS_fy;
+  if (FLAGS_cx != -1.0) intrinsics.cx = FLAGS_cx;
+  if (FLAGS_cy != -1.0) intrinsics.cy = FLAGS_cy;
+  RegistrationOptions options;
+  options.model = *model;
+  if (options.model == RegistrationModel::kHomography) options.ransac_pixels = 3.0;
+  const auto result = RegisterImages(*a, *b, intrinsics, options);
+  if (!result.ok()) return Fail(result.status());
+
+  oasis::JsonWriter json;
+  json.BeginObject().Key("model").String(ToString(options.model)).Key("success").Bool(result->success)
+      .Key("matches").Int(result->matches).Key("inliers").Int(result->inliers);
+  if (!result->success) json.Key("reason").String(result->reason);
+  std::printf("%s: %s, %d inliers of %d matches\n", ToString(options.model),
+              result->success ? "registered" : ("not registered (" + result->reason + ")").c_str(),
+              result->inliers, result->matches);
+  if (options.model == RegistrationModel::kEssential) {
+    json.Key("azimuth").Double(result->azimuth).Key("elevation").Double(result->elevation)
+        .Key("roll").Double(result->roll_pitch_yaw.x()).Key("pitch").Double(result->roll_pitch_yaw.y())
+        .Key("yaw").Double(result->roll_pitch_yaw.z());
+    std::printf("azimuth %.4f elevation %.4f roll %.4f pitch %.4f yaw %.4f (rad)\n", result->azimuth,
+                result->elevation, result->roll_pitch_yaw.x(), result->roll_pitch_yaw.y(),
+                result->roll_pitch_yaw.z());
+  } else {
+    json.Key("homography").BeginArray();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) json.Double(result->homography(r, c));
+    }
+    json.EndArray();
+  }
+  json.EndObject();
+  if (!FLAGS_json.empty()) {
+    const oasis::Status written = oasis::WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    if (!written.ok()) return Fail(written);
+  }
+  return 0;
+}

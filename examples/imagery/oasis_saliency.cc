@@ -1,0 +1,62 @@
+// oasis_saliency: the local saliency S_L of an image, and its global saliency S_G against a set.
+//
+//   oasis_saliency --image=IMG [--against=A,B,...] [--json=OUT]
+//
+// The images of --against enter the online vocabulary first, then IMG; S_L and S_G are IMG's
+// (image_saliency.h). Exit codes: 0 ok, 1 a missing or unreadable image or a bad flag.
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include <cstdio>
+#include <sstream>
+
+#include "oasis/core/atomic_file.h"
+#include "oasis/examples/json_writer.h"
+#include "oasis/imagery/image_saliency.h"
+
+DEFINE_string(image, "", "the image");
+DEFINE_string(against, "", "comma-separated images added to the vocabulary before it");
+DEFINE_string(json, "", "write the result here");
+
+namespace {
+
+int Fail(const oasis::Status& status) {
+  std::fprintf(stderr, "oasis_saliency: %s\n", status.ToString().c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gflags::SetUsageMessage("oasis_saliency --image=IMG [--against=A,B] [--json=OUT]");
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  google::InitGoogleLogging(argv[0]);
+  using namespace oasis::imagery;
+  if (FLAGS_image.empty()) return Fail(oasis::InvalidArgumentError("--image is required"));
+  SaliencyVocabulary vocabulary;
+  std::stringstream list(FLAGS_against);
+  int others = 0;
+  for (std::string path; std::getline(list, path, ',');) {
+    if (path.empty()) continue;
+    const auto image = ReadGrayImage(path);
+    if (!image.ok()) return Fail(image.status().WithContext("--against"));
+    const auto added = vocabulary.Add(*image);
+    if (!added.ok()) return Fail(added.status().WithContext(path));
+    ++others;
+  }
+  const auto image = ReadGrayImage(FLAGS_image);
+  if (!image.ok()) return Fail(image.status());
+  const auto saliency = vocabulary.Add(*image);
+  if (!saliency.ok()) return Fail(saliency.status().WithContext(FLAGS_image));
+  std::printf("S_L %.4f  S_G %.4f  (%d features, %d words, against %d images)\n", saliency->local,
+              saliency->global, saliency->features, saliency->words_in_vocabulary, others);
+  if (!FLAGS_json.empty()) {
+    oasis::JsonWriter json;
+    json.BeginObject().Key("local_saliency").Double(saliency->local)
+        .Key("global_saliency").Double(saliency->global).Key("features").Int(saliency->features)
+        .Key("words").Int(saliency->words_in_vocabulary).Key("against").Int(others).EndObject();
+    const oasis::Status written = oasis::WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    if (!written.ok()) return Fail(written);
+  }
+  return 0;
+}

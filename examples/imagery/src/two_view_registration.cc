@@ -1,0 +1,163 @@
+#include "oasis/imagery/two_view_registration.h"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace oasis::imagery {
+namespace {
+
+Status Invalid(const std::string& field, double value, const std::string& rule) {
+  std::ostringstream message;
+  message << field << " must be " << rule << ", got " << value;
+  return InvalidArgumentError(message.str());
+}
+
+cv::Mat Gray(const cv::Mat& image) {
+  if (image.channels() != 3) return image;
+  cv::Mat gray;
+  cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  return gray;
+}
+
+// ORB matches of a to b that pass the ratio test, as pixel pairs.
+void Match(const cv::Mat& a, const cv::Mat& b, const RegistrationOptions& options,
+           std::vector<cv::Point2f>* points_a, std::vector<cv::Point2f>* points_b) {
+  const cv::Ptr<cv::ORB> orb = cv::ORB::create(options.max_features);
+  std::vector<cv::KeyPoint> keys_a, keys_b;
+  cv::Mat descriptors_a, descriptors_b;
+  orb->detectAndCompute(a, cv::noArray(), keys_a, descriptors_a);
+  orb->detectAndCompute(b, cv::noArray(), keys_b, descriptors_b);
+  if (descriptors_a.rows < 2 || descriptors_b.rows < 2) return;
+  std::vector<std::vector<cv::DMatch>> knn;
+  cv::BFMatcher(cv::NORM_HAMMING).knnMatch(descriptors_a, descriptors_b, knn, 2);
+  for (const std::vector<cv::DMatch>& pair : knn) {
+    if (pair.size() == 2 && pair[0].distance < options.ratio * pair[1].distance) {
+      points_a->push_back(keys_a[pair[0].queryIdx].pt);
+      points_b->push_back(keys_b[pair[0].trainIdx].pt);
+    }
+  }
+}
+
+Eigen::Vector3d RollPitchYaw(const Eigen::Matrix3d& R) {
+  return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+                         std::atan2(R(1, 0), R(0, 0)));
+}
+
+}  // namespace
+
+Status CameraIntrinsics::Validate(int width, int height) const {
+  if (!(fx > 0.0 && std::isfinite(fx))) return Invalid("intrinsics fx", fx, "> 0");
+  if (!(fy > 0.0 && std::isfinite(fy))) return Invalid("intrinsics fy", fy, "> 0");
+  if (!(cx >= 0.0 && cx <= width)) return Invalid("intrinsics cx", cx, "in [0, " + std::to_string(width) + "]");
+  if (!(cy >= 0.0 && cy <= height)) return Invalid("intrinsics cy", cy, "in [0, " + std::to_string(height) + "]");
+  return Status::Ok();
+}
+
+CameraIntrinsics CameraIntrinsics::Guess(int width, int height) {
+  const double f = std::max(width, height);
+  return CameraIntrinsics{f, f, 0.5 * width, 0.5 * height};
+}
+
+const char* ToString(RegistrationModel model) {
+  return model == RegistrationModel::kEssential ? "essential" : "homography";
+}
+
+StatusOr<RegistrationModel> ParseRegistrationModel(const std::string& name) {
+  if (name == "essential") return RegistrationModel::kEssential;
+  if (name == "homography") return RegistrationModel::kHomography;
+  return InvalidArgumentError("registration model '" + name + "' is not essential or homography");
+}
+
+Status RegistrationOptions::Validate() const {
+  if (max_features < 8) return Invalid("RegistrationOptions.max_features", max_features, ">= 8");
+  if (!(ratio > 0.0 && ratio < 1.0)) return Invalid("RegistrationOptions.ratio", ratio, "in (0, 1)");
+  if (!(ransac_pixels > 0.0)) return Invalid("RegistrationOptions.ransac_pixels", ransac_pixels, "> 0");
+  if (min_inliers < 5) return Invalid("RegistrationOptions.min_inliers", min_inliers, ">= 5");
+  return Status::Ok();
+}
+
+StatusOr<TwoViewRegistration> RegisterImages(const cv::Mat& a, const cv::Mat& b,
+                                             const CameraIntrinsics& intrinsics,
+                                             const RegistrationOptions& options) {
+  OASIS_RETURN_IF_ERROR(options.Validate());
+  if (a.empty() || b.empty()) return InvalidArgumentError(std::string("image ") + (a.empty() ? "a" : "b") + " is empty");
+  if (a.size() != b.size()) {
+    std::ostringstream message;
+    message << "images of different sizes: a is " << a.cols << "x" << a.rows << ", b is " << b.cols
+            << "x" << b.rows;
+    return InvalidArgumentError(message.str());
+  }
+  if (a.depth() != CV_8U || b.depth() != CV_8U) return InvalidArgumentError("images must be 8-bit");
+  OASIS_RETURN_IF_ERROR(intrinsics.Validate(a.cols, a.rows));
+
+  TwoViewRegistration result;
+  std::vector<cv::Point2f> points_a, points_b;
+  Match(Gray(a), Gray(b), options, &points_a, &points_b);
+  result.matches = static_cast<int>(points_a.size());
+  if (result.matches < options.min_inliers) {
+    result.reason = "too few matches: " + std::to_string(result.matches) + " (need " +
+                    std::to_string(options.min_inliers) + ")";
+    return result;
+  }
+  cv::Mat inlier_mask;
+  if (options.model == RegistrationModel::kHomography) {
+    cv::Mat H = cv::findHomography(points_a, points_b, cv::RANSAC, options.ransac_pixels, inlier_mask);
+    if (!H.empty()) {  // refit to the inliers within a third of the threshold: least squares + LM
+      std::vector<cv::Point2f> close_a, close_b;
+      for (size_t k = 0; k < points_a.size(); ++k) {
+        const cv::Mat p = (cv::Mat_<double>(3, 1) << points_a[k].x, points_a[k].y, 1.0);
+        const cv::Mat q = H * p;
+        const cv::Point2f mapped(q.at<double>(0) / q.at<double>(2), q.at<double>(1) / q.at<double>(2));
+        if (cv::norm(mapped - points_b[k]) < options.ransac_pixels / 3.0) {
+          close_a.push_back(points_a[k]);
+          close_b.push_back(points_b[k]);
+        }
+      }
+      if (static_cast<int>(close_a.size()) >= options.min_inliers) H = cv::findHomography(close_a, close_b, 0);
+    }
+    result.inliers = H.empty() ? 0 : cv::countNonZero(inlier_mask);
+    if (!H.empty()) {
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) result.homography(r, c) = H.at<double>(r, c);
+      }
+    }
+  } else {
+    const cv::Matx33d K(intrinsics.fx, 0, intrinsics.cx, 0, intrinsics.fy, intrinsics.cy, 0, 0, 1);
+    const cv::Mat E = cv::findEssentialMat(points_a, points_b, K, cv::RANSAC, 0.999, options.ransac_pixels,
+                                           inlier_mask);
+    if (E.rows == 3 && E.cols == 3) {
+      cv::Mat R, t;
+      // x_b = R x_a + t: camera b's centre in camera a is −Rᵀt, its rotation Rᵀ.
+      result.inliers = cv::recoverPose(E, points_a, points_b, K, R, t, inlier_mask);
+      Eigen::Matrix3d R_b_a;
+      Eigen::Vector3d t_b;
+      for (int r = 0; r < 3; ++r) {
+        t_b(r) = t.at<double>(r);
+        for (int c = 0; c < 3; ++c) R_b_a(r, c) = R.at<double>(r, c);
+      }
+      const Eigen::Vector3d baseline = -R_b_a.transpose() * t_b;
+      result.azimuth = std::atan2(baseline.y(), baseline.x());
+      result.elevation = std::atan2(baseline.z(), std::hypot(baseline.x(), baseline.y()));
+      result.R_ca_cb = Eigen::Quaterniond(R_b_a.transpose()).normalized();
+      result.roll_pitch_yaw = RollPitchYaw(R_b_a.transpose());
+      // An estimate: RANSAC's pixel threshold over the focal length, averaged down by the inliers.
+      const double sigma = options.ransac_pixels / std::sqrt(intrinsics.fx * intrinsics.fy) /
+                           std::sqrt(std::max(result.inliers, 1));
+      result.covariance = Eigen::Matrix<double, 5, 5>::Identity() * (sigma * sigma);
+      result.covariance.topLeftCorner<2, 2>() *= 4.0;  // the bearing is the weaker part
+    }
+  }
+  result.success = result.inliers >= options.min_inliers;
+  if (!result.success) {
+    result.reason = "too few inliers: " + std::to_string(result.inliers) + " of " +
+                    std::to_string(result.matches) + " matches (need " + std::to_string(options.min_inliers) + ")";
+  }
+  return result;
+}
+
+}  // namespace oasis::imagery
