@@ -18,6 +18,7 @@
 #include "oasis/core/g2o_io.h"
 #include "oasis/core/g2o_pose_graph.h"
 #include "oasis/core/initialization.h"
+#include "oasis/examples/flag_lists.h"
 #include "oasis/examples/json_writer.h"
 
 DEFINE_string(data_dir, OASIS_SHARED_DATA_DIR "/posegraphs", "folder with the g2o datasets");
@@ -39,15 +40,6 @@ struct Row {
   int iterations = 0;
   double seconds = 0.0;
 };
-
-std::vector<std::string> Split(const std::string& list) {
-  std::vector<std::string> names;
-  std::stringstream stream(list);
-  for (std::string name; std::getline(stream, name, ',');) {
-    if (!name.empty()) names.push_back(name);
-  }
-  return names;
-}
 
 StatusOr<Row> RunOasis(const std::string& dataset, const G2oGraph& g2o,
                        InitializationMethod method) {
@@ -75,7 +67,7 @@ int Run() {
   std::vector<Row> rows;
   std::printf("%-24s %-16s %14s %6s %9s  %s\n", "dataset", "solver", "final_cost", "iters",
               "seconds", "termination");
-  for (const std::string& dataset : Split(FLAGS_datasets)) {
+  for (const std::string& dataset : SplitCommaList(FLAGS_datasets)) {
     G2oReadOptions options;
     if (dataset == "cubicle") options.information = InformationPolicy::kRepair;
     const std::string path = FLAGS_data_dir + "/" + dataset + ".g2o";

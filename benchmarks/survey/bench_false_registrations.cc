@@ -16,11 +16,11 @@
 
 #include <cstdio>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "oasis/core/atomic_file.h"
+#include "oasis/examples/flag_lists.h"
 #include "oasis/examples/json_writer.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
@@ -43,22 +43,6 @@ int Fail(int code, const Status& status) {
   return code;
 }
 
-// A comma-separated list of numbers; InvalidArgument naming the flag and the item.
-StatusOr<std::vector<double>> ParseList(const std::string& text, const std::string& flag) {
-  std::vector<double> values;
-  std::stringstream stream(text);
-  for (std::string item; std::getline(stream, item, ',');) {
-    char* end = nullptr;
-    const double value = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0') {
-      return InvalidArgumentError("--" + flag + ": '" + item + "' is not a number");
-    }
-    values.push_back(value);
-  }
-  if (values.empty()) return InvalidArgumentError("--" + flag + " is empty");
-  return values;
-}
-
 struct Row {
   double rate = 0.0;
   bool screened = false;
@@ -70,10 +54,11 @@ int Main() {
   if (!scenario.ok()) return Fail(1, scenario.status());
   const auto strategy = survey::ParseStrategy(FLAGS_strategy);
   if (!strategy.ok()) return Fail(1, strategy.status().WithContext("--strategy"));
-  const auto rates = ParseList(FLAGS_rates, "rates");
+  const auto rates = ParseNumberListFlag(FLAGS_rates, "rates");
   if (!rates.ok()) return Fail(1, rates.status());
-  const auto seeds = ParseList(FLAGS_seeds, "seeds");
+  const auto seeds = ParseSeedList(FLAGS_seeds, "seeds");
   if (!seeds.ok()) return Fail(1, seeds.status());
+  if (seeds->empty()) return Fail(1, InvalidArgumentError("--seeds is empty"));
 
   std::vector<Row> rows;
   std::vector<int> broken(2 * rates->size(), 0);  // per row: runs SLAM could not finish
@@ -84,19 +69,19 @@ int Main() {
       variant.screen_registrations = screened;
       if (const Status valid = variant.Validate(); !valid.ok()) return Fail(1, valid);
       std::vector<SurveySummary> summaries;
-      for (double seed : *seeds) {
-        auto simulator = survey::SurveySimulator::Create(variant, *strategy, static_cast<unsigned>(seed));
+      for (unsigned seed : *seeds) {
+        auto simulator = survey::SurveySimulator::Create(variant, *strategy, seed);
         if (!simulator.ok()) return Fail(1, simulator.status());
         const auto result = (*simulator)->Run();
         if (!result.ok()) {  // the map broke so badly that SLAM could not go on
-          std::fprintf(stderr, "  rate %.2f, screening %s, seed %.0f: broken: %s\n", rate,
+          std::fprintf(stderr, "  rate %.2f, screening %s, seed %u: broken: %s\n", rate,
                        screened ? "on" : "off", seed, result.status().ToString().c_str());
           ++broken[rows.size()];
           continue;
         }
         summaries.push_back(result->Summarize());
         const SurveySummary& s = summaries.back();
-        std::fprintf(stderr, "  rate %.2f, screening %s, seed %.0f: RMSE %.3f m, %d closures (%d false), %d refused\n",
+        std::fprintf(stderr, "  rate %.2f, screening %s, seed %u: RMSE %.3f m, %d closures (%d false), %d refused\n",
                      rate, screened ? "on" : "off", seed, s.final_rmse_m, s.loop_closures,
                      s.false_loop_closures, s.rejected_registrations);
       }

@@ -8,9 +8,9 @@
 #include <glog/logging.h>
 
 #include <cstdio>
-#include <sstream>
 
 #include "oasis/core/atomic_file.h"
+#include "oasis/examples/flag_lists.h"
 #include "oasis/examples/json_writer.h"
 #include "oasis/imagery/image_saliency.h"
 
@@ -34,10 +34,8 @@ int main(int argc, char** argv) {
   using namespace oasis::imagery;
   if (FLAGS_image.empty()) return Fail(oasis::InvalidArgumentError("--image is required"));
   SaliencyVocabulary vocabulary;
-  std::stringstream list(FLAGS_against);
   int others = 0;
-  for (std::string path; std::getline(list, path, ',');) {
-    if (path.empty()) continue;
+  for (const std::string& path : oasis::SplitCommaList(FLAGS_against)) {
     const auto image = ReadGrayImage(path);
     if (!image.ok()) return Fail(image.status().WithContext("--against"));
     const auto added = vocabulary.Add(*image);

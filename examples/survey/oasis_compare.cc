@@ -21,6 +21,7 @@
 
 #include "oasis/core/atomic_file.h"
 #include "oasis/examples/json_writer.h"
+#include "oasis/examples/flag_lists.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
 #include "oasis/survey/survey_pictures.h"
@@ -42,15 +43,6 @@ int Fail(int code, const oasis::Status& status) {
   return code;
 }
 
-std::vector<std::string> Split(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream stream(text);
-  for (std::string item; std::getline(stream, item, ',');) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
-
 struct Run {
   Strategy strategy;
   unsigned seed;
@@ -68,20 +60,14 @@ int main(int argc, char** argv) {
   if (!scenario.ok()) return Fail(1, scenario.status());
   if (auto valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
   std::vector<Strategy> strategies;
-  for (const std::string& name : Split(FLAGS_strategies)) {
+  for (const std::string& name : oasis::SplitCommaList(FLAGS_strategies)) {
     const auto strategy = ParseStrategy(name);
     if (!strategy.ok()) return Fail(1, strategy.status().WithContext("--strategies"));
     strategies.push_back(*strategy);
   }
-  std::vector<unsigned> seeds;
-  for (const std::string& text : Split(FLAGS_seeds)) {
-    char* end = nullptr;
-    const unsigned long seed = std::strtoul(text.c_str(), &end, 10);
-    if (end == text.c_str() || *end != '\0' || text[0] == '-') {
-      return Fail(1, oasis::InvalidArgumentError("--seeds: '" + text + "' is not a non-negative integer"));
-    }
-    seeds.push_back(static_cast<unsigned>(seed));
-  }
+  const auto parsed_seeds = oasis::ParseSeedList(FLAGS_seeds, "seeds");
+  if (!parsed_seeds.ok()) return Fail(1, parsed_seeds.status());
+  const std::vector<unsigned>& seeds = *parsed_seeds;
   if (strategies.empty() || seeds.empty()) {
     return Fail(1, oasis::InvalidArgumentError("--strategies and --seeds must name at least one each"));
   }

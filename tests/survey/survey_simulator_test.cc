@@ -67,6 +67,8 @@ TEST(SurveySimulatorTest, ScreeningKeepsFalseRegistrationsOut) {
   if (unscreened.ok()) {
     EXPECT_GT(unscreened->Summarize().false_loop_closures, 0);
     EXPECT_EQ(unscreened->Summarize().rejected_registrations, 0);
+  } else {  // broken: the information became singular
+    EXPECT_EQ(unscreened.status().code(), StatusCode::kNumericalFailure) << unscreened.status().ToString();
   }
   scenario.screen_registrations = 1;
   const SurveyResult screened = Simulate(scenario, Strategy::kDeterministic, 1);

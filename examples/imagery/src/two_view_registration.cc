@@ -108,12 +108,10 @@ StatusOr<TwoViewRegistration> RegisterImages(const cv::Mat& a, const cv::Mat& b,
   if (options.model == RegistrationModel::kHomography) {
     cv::Mat H = cv::findHomography(points_a, points_b, cv::RANSAC, options.ransac_pixels, inlier_mask);
     if (!H.empty()) {  // refit to the inliers within a third of the threshold: least squares + LM
-      std::vector<cv::Point2f> close_a, close_b;
+      std::vector<cv::Point2f> mapped, close_a, close_b;
+      cv::perspectiveTransform(points_a, mapped, H);
       for (size_t k = 0; k < points_a.size(); ++k) {
-        const cv::Mat p = (cv::Mat_<double>(3, 1) << points_a[k].x, points_a[k].y, 1.0);
-        const cv::Mat q = H * p;
-        const cv::Point2f mapped(q.at<double>(0) / q.at<double>(2), q.at<double>(1) / q.at<double>(2));
-        if (cv::norm(mapped - points_b[k]) < options.ransac_pixels / 3.0) {
+        if (cv::norm(mapped[k] - points_b[k]) < options.ransac_pixels / 3.0) {
           close_a.push_back(points_a[k]);
           close_b.push_back(points_b[k]);
         }
