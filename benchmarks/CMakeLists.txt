@@ -19,3 +19,8 @@ if(TARGET oasis::survey)
     SOURCES survey/bench_false_registrations.cc
     DEPS oasis::survey oasis::examples_common gflags glog::glog)
 endif()
+if(TARGET oasis::rendered_survey)
+  oasis_add_program(bench_imagery
+    SOURCES imagery/bench_imagery.cc
+    DEPS oasis::rendered_survey oasis::examples_common gflags glog::glog)
+endif()

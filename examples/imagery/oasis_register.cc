@@ -4,7 +4,8 @@
 //
 // Prints and writes `success`, `inliers`, `matches` and, for essential, `azimuth`, `elevation`,
 // `roll`, `pitch`, `yaw` (rad: camera b's baseline direction and rotation in camera a), for
-// homography `homography` (3×3 row-major, a's pixels to b's). Without intrinsics, f = the larger
+// homography `homography` (3×3 row-major, a's pixels to b's) and, when its decomposition finds the
+// pose, the same five angles. Without intrinsics, f = the larger
 // image side and the principal point at the centre. Exit codes: 0 ran (registered or not), 1 bad
 // input (a missing or unreadable image, different sizes, bad intrinsics or flags).
 #include <gflags/gflags.h>
@@ -65,14 +66,17 @@ int main(int argc, char** argv) {
   std::printf("%s: %s, %d inliers of %d matches\n", ToString(options.model),
               result->success ? "registered" : ("not registered (" + result->reason + ")").c_str(),
               result->inliers, result->matches);
-  if (options.model == RegistrationModel::kEssential) {
+  // The 5-DOF measurement: from the essential matrix, or from the homography's decomposition
+  // when one keeps the points in front of both cameras.
+  if (options.model == RegistrationModel::kEssential || result->homography_pose_found) {
     json.Key("azimuth").Double(result->azimuth).Key("elevation").Double(result->elevation)
         .Key("roll").Double(result->roll_pitch_yaw.x()).Key("pitch").Double(result->roll_pitch_yaw.y())
         .Key("yaw").Double(result->roll_pitch_yaw.z());
     std::printf("azimuth %.4f elevation %.4f roll %.4f pitch %.4f yaw %.4f (rad)\n", result->azimuth,
                 result->elevation, result->roll_pitch_yaw.x(), result->roll_pitch_yaw.y(),
                 result->roll_pitch_yaw.z());
-  } else {
+  }
+  if (options.model == RegistrationModel::kHomography) {
     json.Key("homography").BeginArray();
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) json.Double(result->homography(r, c));

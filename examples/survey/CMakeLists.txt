@@ -10,8 +10,8 @@ target_link_libraries(oasis_survey_simulator PUBLIC oasis::core oasis::planning 
 target_compile_options(oasis_survey_simulator PRIVATE -Wall -Wextra)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/oasis_survey.cc)
-  oasis_add_program(oasis_survey SOURCES oasis_survey.cc DEPS oasis::survey gflags glog::glog)
+  oasis_add_program(oasis_survey SOURCES oasis_survey.cc DEPS oasis::survey oasis::rendered_survey gflags glog::glog)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/oasis_compare.cc)
-  oasis_add_program(oasis_compare SOURCES oasis_compare.cc DEPS oasis::survey gflags glog::glog)
+  oasis_add_program(oasis_compare SOURCES oasis_compare.cc DEPS oasis::survey oasis::rendered_survey gflags glog::glog)
 endif()

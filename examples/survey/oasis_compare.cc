@@ -1,12 +1,15 @@
 // oasis_compare: every strategy (or --strategies) over several seeds on one scenario (METHOD §7–8).
 //
 //   oasis_compare [--scenario=NAME | --scenario_file=F] [--seeds=1,2,3] [--out=DIR] [--jobs=N]
+//                 [--imagery=synthetic|rendered [--texture=IMG|generated] [--lighting_change=L]]
 //
 // Prints a table of medians (path length, mean and max U/U_upper while exploring, final U/U_upper,
 // loop closures, revisits) and writes DIR/compare.json ({"strategies": {NAME: {"median": {…},
 // "runs": […]}}}), DIR/uncertainty_comparison.png (the first seed's run of each strategy) and
 // each run's own files in DIR/<strategy>-seed<K>/ (as oasis_survey --out). Runs go on
-// --jobs threads. Exit codes: 0 ok, 1 bad input, 2 simulation failure.
+// --jobs threads. With --imagery=rendered every run takes its saliency and registrations from
+// rendered images (imagery_flags.h); DIR/texture.png is then the surface they are rendered from,
+// and the table adds the median errors of the loop closures against the truth. Exit codes: 0 ok, 1 bad input, 2 simulation failure.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
@@ -22,6 +25,7 @@
 #include "oasis/core/atomic_file.h"
 #include "oasis/examples/json_writer.h"
 #include "oasis/examples/flag_lists.h"
+#include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
 #include "oasis/survey/survey_pictures.h"
@@ -49,6 +53,35 @@ struct Run {
   oasis::StatusOr<SurveyResult> result = oasis::InternalError("not run");
 };
 
+// Rendered imagery: what the images cost and how good the loop closures were, per strategy.
+void PrintImageryCosts(const std::vector<Run>& runs, const std::vector<Strategy>& strategies) {
+  std::printf("\nrendered imagery, all seeds: %-10s %8s %12s %10s %12s %12s %12s %8s\n", "strategy", "images",
+              "ms/image", "register", "ms/register", "bearing err", "rot. err", "off>3/1");
+  for (Strategy strategy : strategies) {
+    ImageryTimings total;
+    std::vector<double> bearing, rotation;
+    int false_matches = 0;
+    for (const Run& run : runs) {
+      if (run.strategy != strategy) continue;
+      const ImageryTimings& t = run.result->imagery_timings;
+      total.images += t.images;
+      total.registrations += t.registrations;
+      total.capture_seconds += t.capture_seconds;
+      total.registration_seconds += t.registration_seconds;
+      const SurveySummary s = run.result->Summarize();
+      bearing.push_back(s.median_bearing_error);
+      rotation.push_back(s.median_rotation_error);
+      false_matches += s.false_loop_closures;
+    }
+    std::printf("%28s %-10s %8d %12.2f %10d %12.2f %10.3f deg %8.3f deg %6d\n", "", ToString(strategy), total.images,
+                1e3 * total.capture_seconds / std::max(total.images, 1), total.registrations,
+                1e3 * total.registration_seconds / std::max(total.registrations, 1),
+                Median(bearing) * 180.0 / M_PI, Median(rotation) * 180.0 / M_PI, false_matches);
+  }
+  std::printf("(ms/image: rendering, saliency and features; errors: medians over the runs of each run's median "
+              "loop-closure error against the truth; off>3/1: closures whose bearing is off by > 3 deg or rotation by > 1 deg)\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -56,7 +89,7 @@ int main(int argc, char** argv) {
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);
 
-  const auto scenario = ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
+  auto scenario = ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
   if (!scenario.ok()) return Fail(1, scenario.status());
   if (auto valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
   std::vector<Strategy> strategies;
@@ -72,6 +105,9 @@ int main(int argc, char** argv) {
     return Fail(1, oasis::InvalidArgumentError("--strategies and --seeds must name at least one each"));
   }
 
+  const auto imagery = oasis::rendered_survey::ImageryFromFlags(&*scenario);
+  if (!imagery.ok()) return Fail(1, imagery.status());
+
   // Proposed runs first: they take longest, so the threads finish together.
   std::vector<Run> runs;
   for (auto it = strategies.rbegin(); it != strategies.rend(); ++it) {
@@ -84,7 +120,8 @@ int main(int argc, char** argv) {
   std::vector<std::unique_ptr<SurveySimulator>> simulators(runs.size());
   const auto worker = [&] {
     for (size_t i = next++; i < runs.size(); i = next++) {
-      auto simulator = SurveySimulator::Create(*scenario, runs[i].strategy, runs[i].seed);
+      auto simulator = SurveySimulator::Create(*scenario, runs[i].strategy, runs[i].seed,
+                                               imagery->Make(runs[i].seed));
       if (simulator.ok()) {
         runs[i].result = (*simulator)->Run();
         simulators[i] = std::move(*simulator);
@@ -104,7 +141,8 @@ int main(int argc, char** argv) {
       }
     }
   };
-  std::fprintf(stderr, "oasis_compare: %s, %zu runs on %d threads\n", scenario->name.c_str(), runs.size(), jobs);
+  std::fprintf(stderr, "oasis_compare: %s, %s, %zu runs on %d threads\n", scenario->name.c_str(),
+               imagery->description.c_str(), runs.size(), jobs);
   std::vector<std::thread> threads;
   for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
   for (std::thread& thread : threads) thread.join();
@@ -117,6 +155,7 @@ int main(int argc, char** argv) {
 
   oasis::JsonWriter json;
   json.BeginObject().Key("scenario").String(scenario->name).Key("threshold_m_rad").Double(scenario->threshold);
+  json.Key("imagery").String(imagery->description);
   json.Key("seeds").BeginArray();
   for (unsigned seed : seeds) json.Int(seed);
   json.EndArray().Key("strategies").BeginObject();
@@ -155,11 +194,16 @@ int main(int argc, char** argv) {
       json.Key("median_uncertainty_relative_error").Double(errors.median_uncertainty_relative_error);
       json.Key("median_length_relative_error").Double(errors.median_length_relative_error);
       json.Key("wall_seconds").Double(run.result->wall_seconds);
+      const ImageryTimings& t = run.result->imagery_timings;
+      json.Key("images").Int(t.images).Key("image_capture_seconds").Double(t.capture_seconds);
+      json.Key("registrations_computed").Int(t.registrations);
+      json.Key("registration_seconds").Double(t.registration_seconds);
       json.EndObject();
     }
     json.EndArray().EndObject();
   }
   json.EndObject().EndObject();
+  if (imagery->renderer != nullptr) PrintImageryCosts(runs, strategies);
 
   if (!FLAGS_out.empty()) {
     for (size_t i = 0; i < runs.size(); ++i) {
@@ -178,6 +222,10 @@ int main(int argc, char** argv) {
     if (written.ok()) {
       written = WriteUncertaintyComparison(first_runs, scenario->name + ": uncertainty, seed " +
                                                            std::to_string(seeds.front()), picture);
+    }
+    if (written.ok() && imagery->renderer != nullptr) {
+      written = oasis::rendered_survey::WriteTexturePicture(
+          *imagery->renderer, (std::filesystem::path(FLAGS_out) / "texture.png").string());
     }
     if (!written.ok()) return Fail(2, written);
     std::printf("\nwrote %s, %s and each run's files in %s/<strategy>-seed<K>/\n", json_path.c_str(),

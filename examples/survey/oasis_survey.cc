@@ -1,6 +1,7 @@
 // oasis_survey: one simulated inspection survey with one strategy (METHOD §7–8).
 //
 //   oasis_survey [--scenario=NAME | --scenario_file=F] [--strategy=proposed] [--seed=1] [--out=DIR]
+//                [--imagery=synthetic|rendered [--texture=IMG|generated] [--lighting_change=L]]
 //
 // Prints the summary; --out writes DIR/summary.json, trajectory.csv, uncertainty.csv and the
 // pictures (trajectory_top.png, trajectory_time.png, uncertainty.png, saliency.png). Exit codes:
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
 #include "oasis/survey/survey_pictures.h"
@@ -38,11 +40,13 @@ int main(int argc, char** argv) {
   google::InitGoogleLogging(argv[0]);
   using namespace oasis::survey;
 
-  const auto scenario = ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
+  auto scenario = ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
   if (!scenario.ok()) return Fail(1, scenario.status());
   const auto strategy = ParseStrategy(FLAGS_strategy);
   if (!strategy.ok()) return Fail(1, strategy.status().WithContext("--strategy"));
-  auto simulator = SurveySimulator::Create(*scenario, *strategy, FLAGS_seed);
+  const auto imagery = oasis::rendered_survey::ImageryFromFlags(&*scenario);
+  if (!imagery.ok()) return Fail(1, imagery.status());
+  auto simulator = SurveySimulator::Create(*scenario, *strategy, FLAGS_seed, imagery->Make(FLAGS_seed));
   if (!simulator.ok()) return Fail(1, simulator.status());
 
   int last_percent = -1;

@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <map>
+#include <vector>
 
 #include "testing/shared_data.h"
 
@@ -55,6 +60,81 @@ TEST(ImageSaliencyTest, AnImageSeenBeforeIsLessRare) {
   auto fresh = other.Add(*ReadGrayImage(aero1));
   ASSERT_TRUE(again.ok() && fresh.ok());
   EXPECT_LT(again->global, fresh->global);
+}
+
+// The reference: every descriptor compared with every word, one at a time, as the definition reads
+// (the vocabulary batches the comparisons with the words it had before the image).
+class NaiveVocabulary {
+ public:
+  ImageSaliency Add(const cv::Mat& gray, const SaliencyOptions& options) {
+    std::vector<cv::KeyPoint> keypoints;
+    cv::Mat descriptors;
+    cv::ORB::create(options.max_features)->detectAndCompute(gray, cv::noArray(), keypoints, descriptors);
+    ++images_;
+    std::map<int, int> histogram;
+    for (int r = 0; r < descriptors.rows; ++r) {
+      int best = -1, best_distance = options.word_distance + 1;
+      for (int w = 0; w < words_.rows; ++w) {
+        const int d = static_cast<int>(cv::norm(descriptors.row(r), words_.row(w), cv::NORM_HAMMING));
+        if (d < best_distance) best_distance = d, best = w;
+      }
+      if (best < 0) {
+        best = words_.rows;
+        words_.push_back(descriptors.row(r));
+        images_with_word_.push_back(0);
+      }
+      ++histogram[best];
+    }
+    ImageSaliency saliency;
+    saliency.features = descriptors.rows;
+    saliency.words_in_vocabulary = words_.rows;
+    double entropy = 0.0, idf = 0.0;
+    for (const auto& [word, count] : histogram) {
+      ++images_with_word_[word];
+      const double p = static_cast<double>(count) / descriptors.rows;
+      entropy -= p * std::log2(p);
+    }
+    for (const auto& [word, count] : histogram) idf += std::log(static_cast<double>(images_) / images_with_word_[word]);
+    if (descriptors.rows == 0 || words_.rows < 2) return saliency;
+    saliency.local = entropy / std::log2(static_cast<double>(words_.rows));
+    if (images_ > 1) saliency.global = idf / histogram.size() / std::log(static_cast<double>(images_));
+    return saliency;
+  }
+
+ private:
+  cv::Mat words_;
+  std::vector<int> images_with_word_;
+  int images_ = 0;
+};
+
+// Random grey shapes: ORB features without shared data.
+cv::Mat Shapes(unsigned seed) {
+  cv::RNG rng(seed);
+  cv::Mat image(240, 320, CV_8U, cv::Scalar(rng.uniform(60, 200)));
+  for (int k = 0; k < 150; ++k) {
+    const cv::Point centre(rng.uniform(0, 320), rng.uniform(0, 240));
+    cv::circle(image, centre, rng.uniform(2, 15), cv::Scalar(rng.uniform(0, 256)), cv::FILLED);
+    cv::rectangle(image, cv::Rect(rng.uniform(0, 300), rng.uniform(0, 220), rng.uniform(3, 20), rng.uniform(3, 20)),
+                  cv::Scalar(rng.uniform(0, 256)), cv::FILLED);
+  }
+  return image;
+}
+
+TEST(ImageSaliencyTest, BatchedWordSearchMatchesNaiveReference) {
+  const SaliencyOptions options;
+  SaliencyVocabulary vocabulary(options);
+  NaiveVocabulary naive;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE("image " + std::to_string(seed));
+    const cv::Mat image = seed == 4 ? Shapes(1) : Shapes(seed);  // one image again
+    const auto fast = vocabulary.Add(image);
+    ASSERT_TRUE(fast.ok());
+    const ImageSaliency reference = naive.Add(image, options);
+    EXPECT_EQ(fast->features, reference.features);
+    EXPECT_EQ(fast->words_in_vocabulary, reference.words_in_vocabulary);
+    EXPECT_NEAR(fast->local, reference.local, 1e-12);
+    EXPECT_NEAR(fast->global, reference.global, 1e-12);
+  }
 }
 
 }  // namespace

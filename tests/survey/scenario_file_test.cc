@@ -28,6 +28,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.keyframe_spacing, b.keyframe_spacing);
   EXPECT_EQ(a.depth, b.depth);
   EXPECT_EQ(a.standoff, b.standoff);
+  EXPECT_EQ(a.altitude, b.altitude);
   EXPECT_EQ(a.hull_tracklines, b.hull_tracklines);
   EXPECT_EQ(a.speed, b.speed);
   EXPECT_EQ(a.background_saliency, b.background_saliency);
@@ -76,6 +77,7 @@ const char kFullFile[] =
     "keyframe_spacing = 0.4\n"
     "depth = 2.5\n"
     "standoff = 1.75\n"
+    "altitude = 2.25\n"
     "hull_tracklines = vertical\n"
     "speed = 0.3\n"
     "background_saliency = 0.05\n"
@@ -115,6 +117,7 @@ Scenario FullScenario() {
   s.keyframe_spacing = 0.4;
   s.depth = 2.5;
   s.standoff = 1.75;
+  s.altitude = 2.25;
   s.hull_tracklines = HullTracklines::kVertical;
   s.speed = 0.3;
   s.background_saliency = 0.05;

@@ -39,18 +39,27 @@ StatusOr<ImageSaliency> SaliencyVocabulary::Add(const cv::Mat& image) {
   ++images_;
   ImageSaliency saliency;
   saliency.features = descriptors.rows;
+  // The nearest existing word of every descriptor in one batched Hamming search; a descriptor
+  // too far from all of them is then compared, in order, with the words this image has founded.
+  std::vector<cv::DMatch> nearest;
+  if (words_.rows > 0 && descriptors.rows > 0) cv::BFMatcher(cv::NORM_HAMMING).match(descriptors, words_, nearest);
+  const int existing_words = words_.rows;
   std::map<int, int> histogram;  // word → count in this image
   for (int r = 0; r < descriptors.rows; ++r) {
     int best = -1;
     int best_distance = options_.word_distance + 1;
-    for (int w = 0; w < words_.rows; ++w) {
+    if (!nearest.empty() && nearest[r].distance <= options_.word_distance) {
+      best = nearest[r].trainIdx;
+      best_distance = static_cast<int>(nearest[r].distance);
+    }
+    for (int w = existing_words; w < words_.rows; ++w) {
       const int distance = static_cast<int>(cv::norm(descriptors.row(r), words_.row(w), cv::NORM_HAMMING));
       if (distance < best_distance) {
         best_distance = distance;
         best = w;
       }
     }
-    if (best < 0 || best_distance > options_.word_distance) {
+    if (best < 0) {
       best = words_.rows;
       words_.push_back(descriptors.row(r));
       images_with_word_.push_back(0);

@@ -24,21 +24,16 @@ cv::Mat Gray(const cv::Mat& image) {
   return gray;
 }
 
-// ORB matches of a to b that pass the ratio test, as pixel pairs.
-void Match(const cv::Mat& a, const cv::Mat& b, const RegistrationOptions& options,
+// Matches of a to b that pass the ratio test, as pixel pairs.
+void Match(const ImageFeatures& a, const ImageFeatures& b, double ratio,
            std::vector<cv::Point2f>* points_a, std::vector<cv::Point2f>* points_b) {
-  const cv::Ptr<cv::ORB> orb = cv::ORB::create(options.max_features);
-  std::vector<cv::KeyPoint> keys_a, keys_b;
-  cv::Mat descriptors_a, descriptors_b;
-  orb->detectAndCompute(a, cv::noArray(), keys_a, descriptors_a);
-  orb->detectAndCompute(b, cv::noArray(), keys_b, descriptors_b);
-  if (descriptors_a.rows < 2 || descriptors_b.rows < 2) return;
+  if (a.descriptors.rows < 2 || b.descriptors.rows < 2) return;
   std::vector<std::vector<cv::DMatch>> knn;
-  cv::BFMatcher(cv::NORM_HAMMING).knnMatch(descriptors_a, descriptors_b, knn, 2);
+  cv::BFMatcher(cv::NORM_HAMMING).knnMatch(a.descriptors, b.descriptors, knn, 2);
   for (const std::vector<cv::DMatch>& pair : knn) {
-    if (pair.size() == 2 && pair[0].distance < options.ratio * pair[1].distance) {
-      points_a->push_back(keys_a[pair[0].queryIdx].pt);
-      points_b->push_back(keys_b[pair[0].trainIdx].pt);
+    if (pair.size() == 2 && pair[0].distance < ratio * pair[1].distance) {
+      points_a->push_back(a.keypoints[pair[0].queryIdx].pt);
+      points_b->push_back(b.keypoints[pair[0].trainIdx].pt);
     }
   }
 }
@@ -46,6 +41,45 @@ void Match(const cv::Mat& a, const cv::Mat& b, const RegistrationOptions& option
 Eigen::Vector3d RollPitchYaw(const Eigen::Matrix3d& R) {
   return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
                          std::atan2(R(1, 0), R(0, 0)));
+}
+
+// The 5-DOF measurement from the relative pose x_b = R x_a + t: camera b's centre in camera a is
+// −Rᵀt, its rotation Rᵀ.
+void SetRelativePose(const cv::Mat& R, const cv::Mat& t, TwoViewRegistration* result) {
+  Eigen::Matrix3d R_b_a;
+  Eigen::Vector3d t_b;
+  for (int r = 0; r < 3; ++r) {
+    t_b(r) = t.at<double>(r);
+    for (int c = 0; c < 3; ++c) R_b_a(r, c) = R.at<double>(r, c);
+  }
+  const Eigen::Vector3d baseline = -R_b_a.transpose() * t_b;
+  result->azimuth = std::atan2(baseline.y(), baseline.x());
+  result->elevation = std::atan2(baseline.z(), std::hypot(baseline.x(), baseline.y()));
+  result->R_ca_cb = Eigen::Quaterniond(R_b_a.transpose()).normalized();
+  result->roll_pitch_yaw = RollPitchYaw(R_b_a.transpose());
+}
+
+// A planar scene: H = K (R + t nᵀ/d) K⁻¹ has up to four decompositions; those that keep the
+// inliers in front of both cameras leave two, the true one and one whose plane normal swings
+// toward the baseline. A survey camera looks at the surface face-on, so the one with the normal
+// closest to the optical axis is taken.
+void SetPoseFromHomography(const cv::Mat& H, const cv::Matx33d& K, const std::vector<cv::Point2f>& points_a,
+                           const std::vector<cv::Point2f>& points_b, TwoViewRegistration* result) {
+  std::vector<cv::Mat> rotations, translations, normals;
+  cv::decomposeHomographyMat(H, K, rotations, translations, normals);
+  std::vector<cv::Point2f> normalized_a, normalized_b;
+  cv::undistortPoints(points_a, normalized_a, K, cv::noArray());
+  cv::undistortPoints(points_b, normalized_b, K, cv::noArray());
+  std::vector<int> visible;
+  cv::filterHomographyDecompByVisibleRefpoints(rotations, normals, normalized_a, normalized_b, visible);
+  int best = -1;
+  for (const int k : visible) {
+    if (cv::norm(translations[k]) < 1e-9) continue;  // no baseline: no bearing
+    if (best < 0 || std::abs(normals[k].at<double>(2)) > std::abs(normals[best].at<double>(2))) best = k;
+  }
+  if (best < 0) return;
+  SetRelativePose(rotations[best], translations[best], result);
+  result->homography_pose_found = true;
 }
 
 }  // namespace
@@ -81,23 +115,51 @@ Status RegistrationOptions::Validate() const {
   return Status::Ok();
 }
 
+StatusOr<ImageFeatures> DetectFeatures(const cv::Mat& image, int max_features, bool subpixel) {
+  if (image.empty()) return InvalidArgumentError("the image is empty");
+  if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3)) {
+    return InvalidArgumentError("the image must be 8-bit grayscale or colour");
+  }
+  if (max_features < 1) return Invalid("max_features", max_features, ">= 1");
+  ImageFeatures features;
+  features.image_size = image.size();
+  const cv::Mat gray = Gray(image);
+  cv::ORB::create(max_features)->detectAndCompute(gray, cv::noArray(), features.keypoints, features.descriptors);
+  if (subpixel && !features.keypoints.empty()) {
+    std::vector<cv::Point2f> corners;
+    for (const cv::KeyPoint& keypoint : features.keypoints) corners.push_back(keypoint.pt);
+    cv::cornerSubPix(gray, corners, cv::Size(3, 3), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 20, 0.01));
+    for (size_t k = 0; k < corners.size(); ++k) features.keypoints[k].pt = corners[k];
+  }
+  return features;
+}
+
 StatusOr<TwoViewRegistration> RegisterImages(const cv::Mat& a, const cv::Mat& b,
                                              const CameraIntrinsics& intrinsics,
                                              const RegistrationOptions& options) {
   OASIS_RETURN_IF_ERROR(options.Validate());
   if (a.empty() || b.empty()) return InvalidArgumentError(std::string("image ") + (a.empty() ? "a" : "b") + " is empty");
-  if (a.size() != b.size()) {
+  OASIS_ASSIGN_OR_RETURN(const ImageFeatures features_a, DetectFeatures(a, options.max_features));
+  OASIS_ASSIGN_OR_RETURN(const ImageFeatures features_b, DetectFeatures(b, options.max_features));
+  return RegisterFeatures(features_a, features_b, intrinsics, options);
+}
+
+StatusOr<TwoViewRegistration> RegisterFeatures(const ImageFeatures& a, const ImageFeatures& b,
+                                               const CameraIntrinsics& intrinsics,
+                                               const RegistrationOptions& options) {
+  OASIS_RETURN_IF_ERROR(options.Validate());
+  if (a.image_size != b.image_size) {
     std::ostringstream message;
-    message << "images of different sizes: a is " << a.cols << "x" << a.rows << ", b is " << b.cols
-            << "x" << b.rows;
+    message << "images of different sizes: a is " << a.image_size.width << "x" << a.image_size.height
+            << ", b is " << b.image_size.width << "x" << b.image_size.height;
     return InvalidArgumentError(message.str());
   }
-  if (a.depth() != CV_8U || b.depth() != CV_8U) return InvalidArgumentError("images must be 8-bit");
-  OASIS_RETURN_IF_ERROR(intrinsics.Validate(a.cols, a.rows));
+  OASIS_RETURN_IF_ERROR(intrinsics.Validate(a.image_size.width, a.image_size.height));
 
   TwoViewRegistration result;
   std::vector<cv::Point2f> points_a, points_b;
-  Match(Gray(a), Gray(b), options, &points_a, &points_b);
+  Match(a, b, options.ratio, &points_a, &points_b);
   result.matches = static_cast<int>(points_a.size());
   if (result.matches < options.min_inliers) {
     result.reason = "too few matches: " + std::to_string(result.matches) + " (need " +
@@ -105,10 +167,12 @@ StatusOr<TwoViewRegistration> RegisterImages(const cv::Mat& a, const cv::Mat& b,
     return result;
   }
   cv::Mat inlier_mask;
+  const cv::Matx33d K(intrinsics.fx, 0, intrinsics.cx, 0, intrinsics.fy, intrinsics.cy, 0, 0, 1);
   if (options.model == RegistrationModel::kHomography) {
     cv::Mat H = cv::findHomography(points_a, points_b, cv::RANSAC, options.ransac_pixels, inlier_mask);
+    std::vector<cv::Point2f> close_a, close_b;
     if (!H.empty()) {  // refit to the inliers within a third of the threshold: least squares + LM
-      std::vector<cv::Point2f> mapped, close_a, close_b;
+      std::vector<cv::Point2f> mapped;
       cv::perspectiveTransform(points_a, mapped, H);
       for (size_t k = 0; k < points_a.size(); ++k) {
         if (cv::norm(mapped[k] - points_b[k]) < options.ransac_pixels / 3.0) {
@@ -123,33 +187,22 @@ StatusOr<TwoViewRegistration> RegisterImages(const cv::Mat& a, const cv::Mat& b,
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) result.homography(r, c) = H.at<double>(r, c);
       }
+      if (!close_a.empty()) SetPoseFromHomography(H, K, close_a, close_b, &result);
     }
   } else {
-    const cv::Matx33d K(intrinsics.fx, 0, intrinsics.cx, 0, intrinsics.fy, intrinsics.cy, 0, 0, 1);
     const cv::Mat E = cv::findEssentialMat(points_a, points_b, K, cv::RANSAC, 0.999, options.ransac_pixels,
                                            inlier_mask);
     if (E.rows == 3 && E.cols == 3) {
       cv::Mat R, t;
-      // x_b = R x_a + t: camera b's centre in camera a is −Rᵀt, its rotation Rᵀ.
       result.inliers = cv::recoverPose(E, points_a, points_b, K, R, t, inlier_mask);
-      Eigen::Matrix3d R_b_a;
-      Eigen::Vector3d t_b;
-      for (int r = 0; r < 3; ++r) {
-        t_b(r) = t.at<double>(r);
-        for (int c = 0; c < 3; ++c) R_b_a(r, c) = R.at<double>(r, c);
-      }
-      const Eigen::Vector3d baseline = -R_b_a.transpose() * t_b;
-      result.azimuth = std::atan2(baseline.y(), baseline.x());
-      result.elevation = std::atan2(baseline.z(), std::hypot(baseline.x(), baseline.y()));
-      result.R_ca_cb = Eigen::Quaterniond(R_b_a.transpose()).normalized();
-      result.roll_pitch_yaw = RollPitchYaw(R_b_a.transpose());
-      // An estimate: RANSAC's pixel threshold over the focal length, averaged down by the inliers.
-      const double sigma = options.ransac_pixels / std::sqrt(intrinsics.fx * intrinsics.fy) /
-                           std::sqrt(std::max(result.inliers, 1));
-      result.covariance = Eigen::Matrix<double, 5, 5>::Identity() * (sigma * sigma);
-      result.covariance.topLeftCorner<2, 2>() *= 4.0;  // the bearing is the weaker part
+      SetRelativePose(R, t, &result);
     }
   }
+  // An estimate: RANSAC's pixel threshold over the focal length, averaged down by the inliers.
+  const double sigma = options.ransac_pixels / std::sqrt(intrinsics.fx * intrinsics.fy) /
+                       std::sqrt(std::max(result.inliers, 1));
+  result.covariance = Eigen::Matrix<double, 5, 5>::Identity() * (sigma * sigma);
+  result.covariance.topLeftCorner<2, 2>() *= 4.0;  // the bearing is the weaker part
   result.success = result.inliers >= options.min_inliers;
   if (!result.success) {
     result.reason = "too few inliers: " + std::to_string(result.inliers) + " of " +

@@ -67,6 +67,7 @@ Status Scenario::Validate() const {
       .Check("keyframe_spacing", keyframe_spacing, keyframe_spacing > 0.0, "> 0")
       .Check("depth", depth, depth >= 0.0, ">= 0")
       .Check("standoff", standoff, standoff > 0.0, "> 0")
+      .Check("altitude", altitude, altitude > 0.0, "> 0")
       .Check("speed", speed, speed > 0.0, "> 0")
       .Check("background_saliency", background_saliency,
              background_saliency >= 0.0 && background_saliency <= 1.0, "in [0, 1]")

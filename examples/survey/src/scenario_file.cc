@@ -49,6 +49,7 @@ const std::vector<Key>& Keys() {
       Real("keyframe_spacing", &Scenario::keyframe_spacing),
       Real("depth", &Scenario::depth),
       Real("standoff", &Scenario::standoff),
+      Real("altitude", &Scenario::altitude),
       Special("hull_tracklines", KeyType::kHullTracklines),
       Real("speed", &Scenario::speed),
       Real("background_saliency", &Scenario::background_saliency, "Imagery"),

@@ -28,6 +28,8 @@ void WriteSummaryFields(const SurveySummary& summary, JsonWriter* json) {
   json->Key("revisits").Int(summary.revisits);
   json->Key("keyframes").Int(summary.keyframes);
   json->Key("final_rmse_m").Double(summary.final_rmse_m);
+  json->Key("median_bearing_error_rad").Double(summary.median_bearing_error);
+  json->Key("median_rotation_error_rad").Double(summary.median_rotation_error);
 }
 
 SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries) {
@@ -48,6 +50,8 @@ SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries) {
   m.revisits = static_cast<int>(std::lround(median_of(&SurveySummary::revisits)));
   m.keyframes = static_cast<int>(std::lround(median_of(&SurveySummary::keyframes)));
   m.final_rmse_m = median_of(&SurveySummary::final_rmse_m);
+  m.median_bearing_error = median_of(&SurveySummary::median_bearing_error);
+  m.median_rotation_error = median_of(&SurveySummary::median_rotation_error);
   m.threshold = summaries.empty() ? 0.0 : summaries.front().threshold;
   return m;
 }
@@ -74,6 +78,11 @@ std::string SummaryJson(const SurveyResult& result) {
   json.Key("seed").Int(result.seed);
   json.Key("threshold_m_rad").Double(result.threshold);
   json.Key("wall_seconds").Double(result.wall_seconds);
+  json.Key("imagery").BeginObject().Key("mode").String(result.imagery);
+  const ImageryTimings& t = result.imagery_timings;
+  json.Key("images").Int(t.images).Key("registrations").Int(t.registrations);
+  json.Key("capture_seconds").Double(t.capture_seconds).Key("registration_seconds").Double(t.registration_seconds);
+  json.EndObject();
   json.Key("prediction").BeginObject();
   json.Key("events_compared").Int(errors.events);
   json.Key("median_uncertainty_relative_error").Double(errors.median_uncertainty_relative_error);

@@ -45,7 +45,8 @@ struct PendingEvent {
 
 class SurveySimulator::Impl {
  public:
-  Impl(const Scenario& scenario, Strategy strategy, unsigned seed)
+  Impl(const Scenario& scenario, Strategy strategy, unsigned seed,
+       std::unique_ptr<KeyframeImagery> imagery)
       : world_(scenario),
         scenario_(world_.scenario()),
         strategy_(strategy),
@@ -54,7 +55,8 @@ class SurveySimulator::Impl {
         rng_(seed),
         T_v_c_(world_.CameraExtrinsic()),
         T_true_(world_.PositionAt(0.0, 0.0), world_.NominalRotation()),
-        slam_(world_, T_true_) {}
+        slam_(world_, T_true_),
+        imagery_(std::move(imagery)) {}
 
   StatusOr<SurveyResult> Run(const ProgressCallback& progress);
   const World& world() const { return world_; }
@@ -66,6 +68,9 @@ class SurveySimulator::Impl {
   StatusOr<bool> StepTo(const Eigen::Vector3d& target, Mode mode);
   // The registrations SLAM tries for the newest keyframe (of true saliency `true_saliency`).
   Status AttemptRegistrations(NodeId id, double true_saliency);
+  // Whether the attempt succeeds, with its measurement: from the images or the synthetic model.
+  StatusOr<bool> Register(NodeId target, NodeId current, double true_saliency, RegistrationRecord* record,
+                          CameraRegistrationMeasurement* measurement);
   StatusOr<CameraRegistrationMeasurement> Measure(const Pose3& T_target);
   StatusOr<CameraRegistrationMeasurement> FalseMatch(const Pose3& T_target);
   // The strategy's decision at the current exploring keyframe; may fill route_.
@@ -89,6 +94,7 @@ class SurveySimulator::Impl {
   Pose3 T_v_c_;
   Pose3 T_true_;
   SlamSession slam_;
+  std::unique_ptr<KeyframeImagery> imagery_;  // null: the synthetic model
 
   PluginRegistry registry_;
   PluginHost host_;
@@ -201,7 +207,13 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
   measurement.depth = T_true_.translation.z() + Gaussian(scenario_.depth_sigma);
   measurement.roll = roll + Gaussian(scenario_.attitude_sigma);
   measurement.pitch = pitch + Gaussian(scenario_.attitude_sigma);
-  measurement.saliency = std::clamp(true_saliency + Gaussian(scenario_.saliency_noise), 0.0, 1.0);
+  if (imagery_ != nullptr) {
+    const StatusOr<double> saliency = imagery_->Capture(id, T_true_);
+    if (!saliency.ok()) return saliency.status().WithContext("image of keyframe " + std::to_string(id));
+    measurement.saliency = *saliency;
+  } else {
+    measurement.saliency = std::clamp(true_saliency + Gaussian(scenario_.saliency_noise), 0.0, 1.0);
+  }
   measurement.time = time_;
   const Status added = slam_.AddKeyframe(id, measurement);
   if (!added.ok()) return added.WithContext("keyframe " + std::to_string(id));
@@ -255,32 +267,53 @@ StatusOr<CameraRegistrationMeasurement> SurveySimulator::Impl::FalseMatch(const 
   return measurement;
 }
 
+StatusOr<bool> SurveySimulator::Impl::Register(NodeId target, NodeId current, double true_saliency,
+                                               RegistrationRecord* record,
+                                               CameraRegistrationMeasurement* measurement) {
+  const Pose3& T_target = true_poses_[target];
+  if (imagery_ != nullptr) {
+    OASIS_ASSIGN_OR_RETURN(const KeyframeRegistration registered, imagery_->Register(target, current));
+    if (!registered.success) return false;
+    *measurement = registered.measurement;
+    // Graded against the truth, which SLAM never sees.
+    OASIS_ASSIGN_OR_RETURN(const CameraRegistrationMeasurement truth,
+                           CameraRegistrationFactor::Predict(T_target, T_true_, T_v_c_));
+    const RegistrationError error = CompareRegistrations(truth, *measurement);
+    record->inliers = registered.inliers;
+    record->bearing_error = error.bearing;
+    record->rotation_error = error.rotation;
+    record->false_match = record->bearing_error > kFalseMatchBearing || record->rotation_error > kFalseMatchRotation;
+    return true;
+  }
+  const double baseline = (T_target.translation - T_true_.translation).norm();
+  const bool overlap = world_.Overlap(T_target.translation, T_true_.translation) &&
+                       baseline >= kMinimumRegistrationBaseline;
+  const double p =
+      overlap ? world_.RegistrationProbability(result_.keyframes[target].true_saliency, true_saliency) : 0.0;
+  if (!(uniform_(rng_) < p)) return false;
+  record->false_match = scenario_.false_registration_rate > 0.0 &&
+                        uniform_(rng_) < scenario_.false_registration_rate;
+  OASIS_ASSIGN_OR_RETURN(*measurement, record->false_match ? FalseMatch(T_target) : Measure(T_target));
+  return true;
+}
+
 Status SurveySimulator::Impl::AttemptRegistrations(NodeId id, double true_saliency) {
   bool closed = false;
   OASIS_ASSIGN_OR_RETURN(const std::vector<NodeId> targets, slam_.ProposeLinks(id, path_lengths_));
   for (const NodeId target : targets) {
-    const Pose3& T_target = true_poses_[target];
-    const double baseline = (T_target.translation - T_true_.translation).norm();
-    const KeyframeRecord& target_record = result_.keyframes[target];
-    const bool overlap = world_.Overlap(T_target.translation, T_true_.translation) &&
-                         baseline >= kMinimumRegistrationBaseline;
-    const double p = overlap ? world_.RegistrationProbability(target_record.true_saliency, true_saliency) : 0.0;
-    const bool success = uniform_(rng_) < p;
-    RegistrationRecord record{target, id, success};
+    RegistrationRecord record{target, id, false};
+    CameraRegistrationMeasurement measurement;
+    OASIS_ASSIGN_OR_RETURN(record.success, Register(target, id, true_saliency, &record, &measurement));
+    const double measured_target = result_.keyframes[target].measured_saliency;
     const double measured_current = slam_.graph().Metadata(id)->local_saliency;
     if (plugin_ != nullptr) {
-      OASIS_RETURN_IF_ERROR(
-          plugin_->RecordRegistrationAttempt(target_record.measured_saliency, measured_current, success));
+      OASIS_RETURN_IF_ERROR(plugin_->RecordRegistrationAttempt(measured_target, measured_current, record.success));
     }
-    OASIS_RETURN_IF_ERROR(pdn_link_model_.RecordAttempt(target_record.measured_saliency, measured_current, success));
-    if (!success) {
+    OASIS_RETURN_IF_ERROR(pdn_link_model_.RecordAttempt(measured_target, measured_current, record.success));
+    if (!record.success) {
       result_.registrations.push_back(record);
       continue;
     }
-    record.false_match = scenario_.false_registration_rate > 0.0 &&
-                         uniform_(rng_) < scenario_.false_registration_rate;
-    OASIS_ASSIGN_OR_RETURN(const CameraRegistrationMeasurement measurement,
-                           record.false_match ? FalseMatch(T_target) : Measure(T_target));
     OASIS_ASSIGN_OR_RETURN(const bool added, slam_.AddRegistration(target, id, measurement));
     record.rejected = !added;
     result_.registrations.push_back(record);
@@ -510,14 +543,18 @@ StatusOr<SurveyResult> SurveySimulator::Impl::Run(const ProgressCallback& progre
   if (plugin_ != nullptr) OASIS_RETURN_IF_ERROR(host_.StopAll());
   result_.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (imagery_ != nullptr) {
+    result_.imagery = imagery_->name();
+    result_.imagery_timings = imagery_->timings();
+  }
   return result_;
 }
 
-StatusOr<std::unique_ptr<SurveySimulator>> SurveySimulator::Create(const Scenario& scenario,
-                                                                   Strategy strategy, unsigned seed) {
+StatusOr<std::unique_ptr<SurveySimulator>> SurveySimulator::Create(
+    const Scenario& scenario, Strategy strategy, unsigned seed, std::unique_ptr<KeyframeImagery> imagery) {
   OASIS_RETURN_IF_ERROR(scenario.Validate());
   return std::unique_ptr<SurveySimulator>(
-      new SurveySimulator(std::make_unique<Impl>(scenario, strategy, seed)));
+      new SurveySimulator(std::make_unique<Impl>(scenario, strategy, seed, std::move(imagery))));
 }
 
 SurveySimulator::SurveySimulator(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}

@@ -49,6 +49,22 @@ std::string World::MapLabel(int axis) const {
   return axis == 0 ? "x, along the hull (m)" : "z, up (m)";
 }
 
+Eigen::Vector3d World::SurfacePoint(const Eigen::Vector2d& map_point) const {
+  if (scenario_.kind == SurveyKind::kSeafloor) {
+    return Eigen::Vector3d(map_point.x(), map_point.y(), -(scenario_.depth + scenario_.altitude));
+  }
+  return Eigen::Vector3d(map_point.x(), 0.0, map_point.y());
+}
+
+double World::CameraRange() const {
+  return scenario_.kind == SurveyKind::kSeafloor ? scenario_.altitude : scenario_.standoff;
+}
+
+double World::TrueSaliencyOnMap(const Eigen::Vector2d& map_point) const {
+  const Eigen::Vector2d chart = ChartOf(PositionOnMap(map_point));
+  return TrueSaliency(chart.x(), chart.y());
+}
+
 Eigen::Quaterniond World::NominalRotation() const {
   if (scenario_.kind == SurveyKind::kSeafloor) return Eigen::Quaterniond::Identity();
   return Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitZ()));

@@ -3,12 +3,18 @@
 //   essential   5-point RANSAC (cv::findEssentialMat) and pose recovery (cv::recoverPose): the
 //               5-DOF measurement of the factor — the baseline's azimuth and elevation in camera
 //               a, and the rotation R_ca_cb (docs/conventions.md) — with a covariance estimate;
-//   homography  a planar scene (cv::findHomography, RANSAC): H mapping image a's pixels to b's.
+//   homography  a planar scene (cv::findHomography, RANSAC): H mapping image a's pixels to b's,
+//               and the same 5-DOF measurement from its decomposition (cv::decomposeHomographyMat)
+//               — of the solutions that keep the points in front of both cameras, the one whose
+//               plane normal is closest to camera a's optical axis (a survey camera looks at the
+//               seafloor or hull face-on). Use it for planar surfaces: there the 5-point solver
+//               has two exact solutions and RANSAC may keep the wrong one.
 // Success is decided by the RANSAC inliers. Images that do not overlap (too few matches or
 // inliers) give success = false with the reason; bad input gives an error naming it.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -45,19 +51,39 @@ struct TwoViewRegistration {
   std::string reason;             // why not, when unsuccessful
   int matches = 0;                // after the ratio test
   int inliers = 0;
-  // Essential: the measurement and its covariance (azimuth, elevation, rotation vector), rad².
+  // The measurement and its covariance (azimuth, elevation, rotation vector), rad²; for the
+  // homography model valid only when homography_pose_found.
   double azimuth = 0.0, elevation = 0.0;
   Eigen::Quaterniond R_ca_cb = Eigen::Quaterniond::Identity();
   Eigen::Vector3d roll_pitch_yaw = Eigen::Vector3d::Zero();  // of R_ca_cb, ZYX
   Eigen::Matrix<double, 5, 5> covariance = Eigen::Matrix<double, 5, 5>::Zero();
   // Homography: image a → image b, pixels.
   Eigen::Matrix3d homography = Eigen::Matrix3d::Identity();
+  bool homography_pose_found = false;  // a decomposition kept the points in front of both cameras
 };
+
+// An image's ORB keypoints and descriptors, detected once and registered many times.
+struct ImageFeatures {
+  cv::Size image_size;
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;  // one 32-byte row per keypoint
+};
+
+// Detects up to `max_features` ORB features (≥ 1) in an 8-bit grayscale or colour image. With
+// `subpixel` each keypoint is moved to its corner's sub-pixel position (cv::cornerSubPix, 7 × 7
+// window): ORB's keypoints on coarse pyramid levels are only as exact as their level's pixels,
+// and a bearing from a short baseline needs better. InvalidArgument for an empty or non-8-bit
+// image.
+StatusOr<ImageFeatures> DetectFeatures(const cv::Mat& image, int max_features, bool subpixel = false);
 
 // Registers image b against image a (8-bit, grayscale or colour, the same size). InvalidArgument
 // for empty images, different sizes, invalid intrinsics or options (naming what is wrong).
 StatusOr<TwoViewRegistration> RegisterImages(const cv::Mat& a, const cv::Mat& b,
                                              const CameraIntrinsics& intrinsics,
                                              const RegistrationOptions& options = {});
+// The same from features detected beforehand (options.max_features is then not used).
+StatusOr<TwoViewRegistration> RegisterFeatures(const ImageFeatures& a, const ImageFeatures& b,
+                                               const CameraIntrinsics& intrinsics,
+                                               const RegistrationOptions& options = {});
 
 }  // namespace oasis::imagery

@@ -5,7 +5,7 @@
 // The survey is laid out on a 2-D chart: u ∈ [0, length_u] along the tracklines, v ∈ [0,
 // length_v] across them (tracklines at v = 0, Δh, 2Δh, … ≤ length_v).
 //   seafloor: chart (u, v) is world (x, y); the vehicle holds depth `depth` (world z = −depth),
-//             heading 0, camera looking down.
+//             heading 0, camera looking down at the seafloor `altitude` metres below.
 //   hull:     the hull is the vertical plane world y = 0; the vehicle holds a standoff of
 //             `standoff` metres (world y = −standoff), faces the hull (heading +90°) and its
 //             camera looks forward at it. With horizontal hull tracklines chart u is world x and
@@ -52,6 +52,7 @@ struct Scenario {
   double keyframe_spacing = 0.5;    // Δd, metres between keyframes, > 0
   double depth = 5.0;               // seafloor: survey depth; hull: top trackline's depth; ≥ 0
   double standoff = 1.5;            // hull only: distance from the hull, metres, > 0
+  double altitude = 2.0;            // seafloor only: height above the seafloor (world z = −(depth + altitude)), metres, > 0
   HullTracklines hull_tracklines = HullTracklines::kHorizontal;  // hull only
   double speed = 0.25;              // metres per second (keyframe time stamps only), > 0
 

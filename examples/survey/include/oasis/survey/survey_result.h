@@ -2,6 +2,7 @@
 // planning event — and the summary metrics of METHOD §7 computed from them.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,14 @@ namespace oasis::survey {
 
 enum class Mode { kExplore, kRevisit };
 const char* ToString(Mode mode);
+
+// What image capture and registration cost in a run (KeyframeImagery; zero for synthetic imagery).
+struct ImageryTimings {
+  int images = 0;
+  int registrations = 0;
+  double capture_seconds = 0.0;       // rendering, saliency and features, all images
+  double registration_seconds = 0.0;  // all registrations
+};
 
 struct KeyframeRecord {
   NodeId id = 0;
@@ -33,7 +42,19 @@ struct RegistrationRecord {
   bool success = false;       // the attempt reported success (a loop closure)
   bool false_match = false;   // … with a wrong measurement (Scenario::false_registration_rate)
   bool rejected = false;      // SLAM's screening refused it (Scenario::screen_registrations)
+  // Image registrations (KeyframeImagery) only, for a success: its RANSAC inliers and its errors
+  // against the true relation (the angle between the measured and true baselines, and the angle
+  // of the rotation error), radians; NaN otherwise. false_match is then measured: an error above
+  // kFalseMatchBearing or kFalseMatchRotation.
+  int inliers = 0;
+  double bearing_error = std::nan("");
+  double rotation_error = std::nan("");
 };
+
+// Image registrations this far off the truth count as false matches (our choice: 3° and 1°,
+// beyond any correct registration of the rendered imagery, tests/imagery/rendered_imagery_test).
+inline constexpr double kFalseMatchBearing = 3.0 * M_PI / 180.0;
+inline constexpr double kFalseMatchRotation = 1.0 * M_PI / 180.0;
 
 // One revisit the strategy decided on.
 struct RevisitRecord {
@@ -76,6 +97,9 @@ struct SurveySummary {
   int keyframes = 0;
   double threshold = 0.0;                              // U_upper, m-rad
   double final_rmse_m = 0.0;  // RMS position error of the final estimate against the truth
+  // Image registrations only (NaN otherwise): medians over the loop closures added, radians.
+  double median_bearing_error = std::nan("");
+  double median_rotation_error = std::nan("");
 };
 
 struct SurveyResult {
@@ -88,6 +112,8 @@ struct SurveyResult {
   std::vector<RevisitRecord> revisits;
   std::vector<PlanningEventRecord> planning_events;
   double wall_seconds = 0.0;
+  std::string imagery = "synthetic";  // or the KeyframeImagery's name
+  ImageryTimings imagery_timings;     // zero for synthetic imagery
 
   SurveySummary Summarize() const;
 };

@@ -11,6 +11,8 @@
 //      images really overlap), and a success adds a 5-DOF measurement from the true poses plus
 //      noise; the graph is re-optimized after a success;
 //   4. the keyframe's uncertainty U is recovered from the snapshot.
+// With a KeyframeImagery (rendered images), step 2's saliency is the image's S_L and step 3's
+// outcome and measurement are those of the two images' registration.
 // Strategies decide at keyframes while exploring:
 //   open-loop  never revisits;
 //   det        at the end of every det_every-th trackline, goes back along it to its start and
@@ -31,6 +33,7 @@
 #include <string>
 
 #include "oasis/planning/saliency_gp.h"
+#include "oasis/survey/keyframe_imagery.h"
 #include "oasis/survey/scenario.h"
 #include "oasis/survey/slam_session.h"
 #include "oasis/survey/strategy.h"
@@ -44,9 +47,12 @@ using ProgressCallback = std::function<void(double fraction_done, int keyframes)
 
 class SurveySimulator {
  public:
-  // InvalidArgument when the scenario is invalid (Scenario::Validate's message).
-  static StatusOr<std::unique_ptr<SurveySimulator>> Create(const Scenario& scenario, Strategy strategy,
-                                                           unsigned seed);
+  // InvalidArgument when the scenario is invalid (Scenario::Validate's message). With `imagery`
+  // the keyframes' saliency and registrations come from its images (step 2 and 3 above use no
+  // model or noise of the scenario's); without it, from the synthetic model.
+  static StatusOr<std::unique_ptr<SurveySimulator>> Create(
+      const Scenario& scenario, Strategy strategy, unsigned seed,
+      std::unique_ptr<KeyframeImagery> imagery = nullptr);
   ~SurveySimulator();
 
   // Runs the whole survey (once). Errors of the backend or the planner end it (they name the

@@ -38,6 +38,13 @@ class World {
   Eigen::Vector2d MapOf(const Eigen::Vector3d& position) const;
   Eigen::Vector3d PositionOnMap(const Eigen::Vector2d& map_point) const;
   std::string MapLabel(int axis) const;
+  // The imaged surface (rendered imagery): the point of the seafloor (`altitude` below the
+  // survey depth) or of the hull plane (world y = 0) at picture coordinates `map_point`, and the
+  // distance from the nominal camera to it.
+  Eigen::Vector3d SurfacePoint(const Eigen::Vector2d& map_point) const;
+  double CameraRange() const;
+  // The true saliency of the surface at picture coordinates `map_point`.
+  double TrueSaliencyOnMap(const Eigen::Vector2d& map_point) const;
 
   // The true local saliency at chart point (u, v): the last patch containing it, else the
   // background.
