@@ -1,5 +1,6 @@
 // The oasis_survey and oasis_compare programs: refused inputs (exit 1, the key, line or value
-// named) and a short comparison end to end (compare.json with every strategy's medians).
+// named) and a short comparison end to end (compare.json with every strategy's medians), also
+// with rendered imagery (the texture picture and the image costs).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -63,6 +64,36 @@ TEST(OasisSurveyTest, CompareWritesEveryStrategysMedians) {
   EXPECT_TRUE(testing::FileExists(out + "/uncertainty_comparison.png"));
   EXPECT_TRUE(testing::FileExists(out + "/proposed-seed2/summary.json"));
   EXPECT_NE(run.output.find("proposed"), std::string::npos) << run.output;
+}
+
+TEST(OasisSurveyTest, RefusesBadImageryFlagsNamingThem) {
+  ProgramRun run = testing::RunProgram("oasis_survey", "--imagery=painted");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("--imagery must be synthetic or rendered, got 'painted'"), std::string::npos)
+      << run.output;
+  run = testing::RunProgram("oasis_compare", "--imagery=rendered --texture=/no/such/photo.png");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("/no/such/photo.png"), std::string::npos) << run.output;
+  run = testing::RunProgram("oasis_survey", "--imagery=rendered --texture=generated --lighting_change=2");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("lighting_change"), std::string::npos) << run.output;
+}
+
+TEST(OasisSurveyTest, CompareWithRenderedImageryWritesTheTextureAndImageCosts) {
+  const std::string file = WriteScenario(
+      "tiny-rendered.scenario",
+      "base = basin-band\nname = tiny\nlength_u = 4\nlength_v = 1.2\niterations = 3\nbudget_ms = 0\n"
+      "threshold = 2e-5\n");
+  const std::string out = testing::ScratchFile("oasis_survey_test_", "compare-rendered");
+  std::filesystem::remove_all(out);
+  const ProgramRun run = testing::RunProgram(
+      "oasis_compare", "--scenario_file=" + file +
+                           " --strategies=open-loop,det --seeds=1 --imagery=rendered --texture=generated --out=" + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(testing::FileExists(out + "/texture.png"));
+  EXPECT_NE(run.output.find("rendered imagery, all seeds"), std::string::npos) << run.output;
+  const std::string summary = testing::ReadFile(out + "/det-seed1/summary.json");
+  EXPECT_NE(summary.find("\"mode\": \"rendered\""), std::string::npos) << summary;
 }
 
 }  // namespace
