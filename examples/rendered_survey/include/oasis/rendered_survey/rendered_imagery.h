@@ -21,12 +21,13 @@ struct RenderedImageryOptions {
   imagery::RegistrationOptions registration = DefaultRegistration();
   int registration_features = 1000;  // ORB features kept per image, ≥ 8
   // Our choice for 320 × 240 survey images of a planar surface: the homography model, a 1 px
-  // RANSAC threshold and 40 inliers.
+  // RANSAC threshold and 60 inliers (bench_imagery: with 40–60 inliers the median bearing error
+  // was 2.6°, with 60–80 0.9°).
   static imagery::RegistrationOptions DefaultRegistration() {
     imagery::RegistrationOptions options;
     options.model = imagery::RegistrationModel::kHomography;
     options.ransac_pixels = 1.0;
-    options.min_inliers = 40;
+    options.min_inliers = 60;
     return options;
   }
 };
