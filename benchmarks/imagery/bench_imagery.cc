@@ -21,6 +21,8 @@
 #include <random>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "oasis/core/atomic_file.h"
 #include "oasis/core/so3.h"
 #include "oasis/examples/json_writer.h"
@@ -68,6 +70,7 @@ int Main() {
   if (!scenario.ok()) return Fail(1, scenario.status());
   if (FLAGS_views < 2) return Fail(1, InvalidArgumentError("--views must be >= 2, got " + std::to_string(FLAGS_views)));
   gflags::SetCommandLineOption("imagery", "rendered");
+  cv::setNumThreads(1);  // OpenCV's own worker threads would share the timed work
   const auto choice = rendered_survey::ImageryFromFlags(&*scenario);
   if (!choice.ok()) return Fail(1, choice.status());
   const rendered_survey::SurveyRenderer& renderer = *choice->renderer;
@@ -109,8 +112,10 @@ int Main() {
 
   JsonWriter json;
   json.BeginObject().Key("scenario").String(scenario->name).Key("imagery").String(choice->description);
+  json.Key("vocabulary_words").Int(vocabulary.size());
   json.Key("per_image").BeginArray();
-  std::printf("\nper image (ms, median / p90)      views   render   saliency   features   S_L median\n");
+  std::printf("\nvocabulary after %d views: %d words\n", FLAGS_views, vocabulary.size());
+  std::printf("per image (ms, median / p90)      views   render   saliency   features   S_L median\n");
   for (int salient = 1; salient >= 0; --salient) {
     const char* name = salient ? "salient (true S >= 0.5)" : "non-salient (blurred)";
     std::printf("%-32s %6zu %5.2f/%-5.2f %5.2f/%-5.2f %5.2f/%-5.2f %8.3f\n", name, render_ms[salient].size(),
@@ -147,7 +152,9 @@ int Main() {
           imagery::RegisterFeatures(views[a].features, views[b].features, renderer.intrinsics(), options.registration);
       const double ms = Milliseconds(start);
       if (!registration.ok()) return Fail(2, registration.status());
-      const bool success = registration->success && registration->homography_pose_found;
+      const survey::KeyframeRegistration outcome =
+          rendered_survey::ToKeyframeRegistration(*registration, options.registration.model);
+      const bool success = outcome.success;
       Bin& slot = bins[bin];
       if (!(views[a].salient && views[b].salient)) {
         if (!views[a].salient && !views[b].salient) {
@@ -162,11 +169,7 @@ int Main() {
       ++slot.registered;
       const auto truth = CameraRegistrationFactor::Predict(views[a].T_w_v, views[b].T_w_v, world.CameraExtrinsic());
       if (!truth.ok()) return Fail(2, truth.status());
-      CameraRegistrationMeasurement measured;
-      measured.azimuth = registration->azimuth;
-      measured.elevation = registration->elevation;
-      measured.R_ca_cb = registration->R_ca_cb;
-      const survey::RegistrationError error = survey::CompareRegistrations(*truth, measured);
+      const survey::RegistrationError error = survey::CompareRegistrations(*truth, outcome.measurement);
       slot.bearing.push_back(error.bearing / kDegree);
       slot.rotation.push_back(error.rotation / kDegree);
     }

@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
     for (unsigned seed : seeds) runs.push_back({*it, seed});
   }
   const int jobs = FLAGS_jobs > 0 ? FLAGS_jobs : std::max(1u, std::thread::hardware_concurrency());
+  oasis::rendered_survey::ShareCoresWithParallelRuns(std::min<int>(jobs, static_cast<int>(runs.size())));
   std::atomic<size_t> next{0};
   std::atomic<int> done{0};
   std::mutex print;

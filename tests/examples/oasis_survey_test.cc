@@ -94,6 +94,8 @@ TEST(OasisSurveyTest, CompareWithRenderedImageryWritesTheTextureAndImageCosts) {
   EXPECT_NE(run.output.find("rendered imagery, all seeds"), std::string::npos) << run.output;
   const std::string summary = testing::ReadFile(out + "/det-seed1/summary.json");
   EXPECT_NE(summary.find("\"mode\": \"rendered\""), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("\"loop_closures\": 0,"), std::string::npos) << summary;  // the images did register
+  EXPECT_EQ(summary.find("\"registrations\": 0,"), std::string::npos) << summary;
 }
 
 }  // namespace

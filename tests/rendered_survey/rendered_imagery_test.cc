@@ -101,8 +101,56 @@ TEST(RenderedImageryTest, RendererHomographyMatchesPinholeProjection) {
     const Eigen::Vector3d mapped = H * pixel.homogeneous();
     EXPECT_LT((mapped.hnormalized() - expected).norm(), 1e-9) << "texture pixel " << pixel.transpose();
   }
-  // The nominal camera sees 2 footprints of ground across its width.
-  EXPECT_NEAR(2.0 * world.CameraRange() * K.cx / K.fx, 2.0 * world.scenario().footprint, 1e-12);
+}
+
+// The hull: a forward camera facing the vertical plane y = 0 from the standoff.
+TEST(RenderedImageryTest, HullViewsProjectAndRegister) {
+  const survey::World world(*survey::BuiltinScenario("hull-patches"));  // a salient patch over chart u -0.5-2 m, v 1-4 m
+  const auto renderer = SurveyRenderer::Create(world, GeneratedPhotograph(1024, 768, 2));
+  ASSERT_TRUE(renderer.ok()) << renderer.status().ToString();
+  const Pose3 a = VehicleAt(world, 0.5, 2.0), b = VehicleAt(world, 0.5, 2.6, Eigen::Vector3d(0.0, 0.0, 3.0) * kDegree);
+  // The image centre sees the hull point straight ahead of the camera.
+  const Pose3 T_w_c = a * world.CameraExtrinsic();
+  const Eigen::Vector3d axis = T_w_c.rotation * Eigen::Vector3d::UnitZ();
+  const double range = -T_w_c.translation.y() / axis.y();
+  const Eigen::Vector3d hit = T_w_c.translation + range * axis;
+  EXPECT_NEAR(range, world.scenario().standoff, 1e-12);
+  const SurveyTexture& texture = (*renderer)->texture();
+  const Eigen::Vector2d pixel = (world.MapOf(hit) - texture.origin) * texture.pixels_per_metre;
+  const Eigen::Vector3d mapped = (*renderer)->TextureToImage(a) * pixel.homogeneous();
+  EXPECT_LT((mapped.hnormalized() - Eigen::Vector2d((*renderer)->intrinsics().cx, (*renderer)->intrinsics().cy)).norm(),
+            1e-6);
+
+  RenderedImagery imagery(*renderer, 5);
+  ASSERT_TRUE(imagery.Capture(0, a).ok());
+  ASSERT_TRUE(imagery.Capture(1, b).ok());
+  const auto registration = imagery.Register(0, 1);
+  ASSERT_TRUE(registration.ok());
+  ASSERT_TRUE(registration->success) << registration->reason;
+  const auto truth = CameraRegistrationFactor::Predict(a, b, world.CameraExtrinsic());
+  ASSERT_TRUE(truth.ok());
+  const survey::RegistrationError error = survey::CompareRegistrations(*truth, registration->measurement);
+  EXPECT_LT(error.bearing, 1.0 * kDegree);
+  EXPECT_LT(error.rotation, 0.5 * kDegree);
+}
+
+// Features from elsewhere than DetectFeatures are checked before they are read.
+TEST(RenderedImageryTest, InconsistentFeaturesAreRefused) {
+  auto good = imagery::DetectFeatures(GeneratedPhotograph(320, 240, 4), 200);
+  ASSERT_TRUE(good.ok());
+  ASSERT_GT(good->keypoints.size(), 1u);
+  imagery::ImageFeatures missing_rows = *good;
+  missing_rows.keypoints.pop_back();
+  const imagery::CameraIntrinsics K = imagery::CameraIntrinsics::Guess(320, 240);
+  auto refused = imagery::RegisterFeatures(*good, missing_rows, K);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.status().message().find("features b"), std::string::npos) << refused.status().ToString();
+  imagery::ImageFeatures wrong_type = *good;
+  good->descriptors.convertTo(wrong_type.descriptors, CV_32F);
+  refused = imagery::RegisterFeatures(wrong_type, *good, K);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.status().message().find("features a: descriptors"), std::string::npos)
+      << refused.status().ToString();
 }
 
 TEST(RenderedImageryTest, SalientPairsOfGeneratedTextureRegisterWithinOneDegree) {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "oasis/rendered_survey/rendered_imagery.h"
 #include "oasis/rendered_survey/survey_texture.h"
@@ -62,6 +64,34 @@ TEST(RenderedSurveyTest, BlurredSurfaceScoresLowerAndClosesNoLoops) {
   EXPECT_GT(blurred->imagery_timings.registrations, 0);  // attempted …
   EXPECT_EQ(blurred->Summarize().loop_closures, 0);      // … and failed
   EXPECT_LT(MeanSaliency(*blurred), 0.5 * MeanSaliency(*salient));
+}
+
+// oasis_compare runs surveys on several threads over one renderer: they must not disturb each other.
+TEST(RenderedSurveyTest, ConcurrentRunsOnOneRendererMatchSequentialOnes) {
+  const survey::Scenario scenario = TwoTracklines(true);
+  const auto renderer = SurveyRenderer::Create(survey::World(scenario), GeneratedPhotograph(1024, 768, 1));
+  ASSERT_TRUE(renderer.ok());
+  const auto run = [&](unsigned seed) {
+    auto simulator = survey::SurveySimulator::Create(scenario, survey::Strategy::kDeterministic, seed,
+                                                     std::make_unique<RenderedImagery>(*renderer, seed));
+    return simulator.ok() ? (*simulator)->Run() : StatusOr<survey::SurveyResult>(simulator.status());
+  };
+  std::vector<StatusOr<survey::SurveyResult>> parallel(2, InternalError("not run"));
+  std::thread first([&] { parallel[0] = run(1); });
+  std::thread second([&] { parallel[1] = run(2); });
+  first.join();
+  second.join();
+  for (unsigned seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto alone = run(seed);
+    ASSERT_TRUE(alone.ok() && parallel[seed - 1].ok());
+    ASSERT_EQ(alone->keyframes.size(), parallel[seed - 1]->keyframes.size());
+    for (size_t k = 0; k < alone->keyframes.size(); ++k) {
+      EXPECT_EQ(alone->keyframes[k].measured_saliency, parallel[seed - 1]->keyframes[k].measured_saliency);
+      EXPECT_EQ(alone->keyframes[k].final_estimate, parallel[seed - 1]->keyframes[k].final_estimate);
+    }
+    EXPECT_EQ(alone->Summarize().loop_closures, parallel[seed - 1]->Summarize().loop_closures);
+  }
 }
 
 }  // namespace

@@ -43,6 +43,25 @@ Eigen::Vector3d RollPitchYaw(const Eigen::Matrix3d& R) {
                          std::atan2(R(1, 0), R(0, 0)));
 }
 
+// Features made elsewhere than DetectFeatures must still be what Match reads.
+Status CheckFeatures(const ImageFeatures& features, const char* which) {
+  const std::string name = std::string("features ") + which;
+  if (features.image_size.width <= 0 || features.image_size.height <= 0) {
+    return InvalidArgumentError(name + ": image size must be positive, got " + std::to_string(features.image_size.width) +
+                                "x" + std::to_string(features.image_size.height));
+  }
+  const cv::Mat& d = features.descriptors;
+  if (!d.empty() && (d.type() != CV_8UC1 || d.cols != 32)) {
+    return InvalidArgumentError(name + ": descriptors must be 32-byte ORB rows (CV_8UC1, 32 columns), got type " +
+                                std::to_string(d.type()) + " with " + std::to_string(d.cols) + " columns");
+  }
+  if (static_cast<size_t>(d.rows) != features.keypoints.size()) {
+    return InvalidArgumentError(name + ": " + std::to_string(features.keypoints.size()) + " keypoints but " +
+                                std::to_string(d.rows) + " descriptor rows");
+  }
+  return Status::Ok();
+}
+
 // The 5-DOF measurement from the relative pose x_b = R x_a + t: camera b's centre in camera a is
 // −Rᵀt, its rotation Rᵀ.
 void SetRelativePose(const cv::Mat& R, const cv::Mat& t, TwoViewRegistration* result) {
@@ -59,6 +78,10 @@ void SetRelativePose(const cv::Mat& R, const cv::Mat& t, TwoViewRegistration* re
   result->roll_pitch_yaw = RollPitchYaw(R_b_a.transpose());
 }
 
+// The decomposition's translation is t/d, the baseline over the distance to the plane: below this
+// (5 cm from 1 m) the bearing is mostly noise (our choice).
+constexpr double kMinimumParallax = 0.05;
+
 // A planar scene: H = K (R + t nᵀ/d) K⁻¹ has up to four decompositions; those that keep the
 // inliers in front of both cameras leave two, the true one and one whose plane normal swings
 // toward the baseline. A survey camera looks at the surface face-on, so the one with the normal
@@ -74,7 +97,7 @@ void SetPoseFromHomography(const cv::Mat& H, const cv::Matx33d& K, const std::ve
   cv::filterHomographyDecompByVisibleRefpoints(rotations, normals, normalized_a, normalized_b, visible);
   int best = -1;
   for (const int k : visible) {
-    if (cv::norm(translations[k]) < 1e-9) continue;  // no baseline: no bearing
+    if (cv::norm(translations[k]) < kMinimumParallax) continue;  // too little baseline for a bearing
     if (best < 0 || std::abs(normals[k].at<double>(2)) > std::abs(normals[best].at<double>(2))) best = k;
   }
   if (best < 0) return;
@@ -118,7 +141,9 @@ Status RegistrationOptions::Validate() const {
 StatusOr<ImageFeatures> DetectFeatures(const cv::Mat& image, int max_features, bool subpixel) {
   if (image.empty()) return InvalidArgumentError("the image is empty");
   if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3)) {
-    return InvalidArgumentError("the image must be 8-bit grayscale or colour");
+    return InvalidArgumentError("the image must be 8-bit grayscale or colour, got OpenCV depth " +
+                                std::to_string(image.depth()) + " with " + std::to_string(image.channels()) +
+                                " channels");
   }
   if (max_features < 1) return Invalid("max_features", max_features, ">= 1");
   ImageFeatures features;
@@ -140,15 +165,19 @@ StatusOr<TwoViewRegistration> RegisterImages(const cv::Mat& a, const cv::Mat& b,
                                              const RegistrationOptions& options) {
   OASIS_RETURN_IF_ERROR(options.Validate());
   if (a.empty() || b.empty()) return InvalidArgumentError(std::string("image ") + (a.empty() ? "a" : "b") + " is empty");
-  OASIS_ASSIGN_OR_RETURN(const ImageFeatures features_a, DetectFeatures(a, options.max_features));
-  OASIS_ASSIGN_OR_RETURN(const ImageFeatures features_b, DetectFeatures(b, options.max_features));
-  return RegisterFeatures(features_a, features_b, intrinsics, options);
+  StatusOr<ImageFeatures> features_a = DetectFeatures(a, options.max_features);
+  if (!features_a.ok()) return features_a.status().WithContext("image a");
+  StatusOr<ImageFeatures> features_b = DetectFeatures(b, options.max_features);
+  if (!features_b.ok()) return features_b.status().WithContext("image b");
+  return RegisterFeatures(*features_a, *features_b, intrinsics, options);
 }
 
 StatusOr<TwoViewRegistration> RegisterFeatures(const ImageFeatures& a, const ImageFeatures& b,
                                                const CameraIntrinsics& intrinsics,
                                                const RegistrationOptions& options) {
   OASIS_RETURN_IF_ERROR(options.Validate());
+  OASIS_RETURN_IF_ERROR(CheckFeatures(a, "a"));
+  OASIS_RETURN_IF_ERROR(CheckFeatures(b, "b"));
   if (a.image_size != b.image_size) {
     std::ostringstream message;
     message << "images of different sizes: a is " << a.image_size.width << "x" << a.image_size.height

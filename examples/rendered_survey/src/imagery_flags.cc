@@ -44,9 +44,18 @@ std::unique_ptr<survey::KeyframeImagery> ImageryChoice::Make(unsigned seed) cons
   return std::make_unique<RenderedImagery>(renderer, seed);
 }
 
+void ShareCoresWithParallelRuns(int parallel_runs) {
+  if (parallel_runs > 1) cv::setNumThreads(1);
+}
+
 StatusOr<ImageryChoice> ImageryFromFlags(survey::Scenario* scenario) {
   ImageryChoice choice;
   if (FLAGS_imagery == "synthetic") {
+    for (const char* flag : {"texture", "lighting_change", "pixel_noise"}) {
+      if (!gflags::GetCommandLineFlagInfoOrDie(flag).is_default) {
+        return InvalidArgumentError(std::string("--") + flag + " applies to --imagery=rendered only");
+      }
+    }
     choice.description = "synthetic imagery (the scenario's saliency and registration models)";
     return choice;
   }
@@ -68,7 +77,7 @@ StatusOr<ImageryChoice> ImageryFromFlags(survey::Scenario* scenario) {
   options.pixel_noise = FLAGS_pixel_noise;
   const StatusOr<std::shared_ptr<const SurveyRenderer>> renderer =
       SurveyRenderer::Create(survey::World(*scenario), photograph, options);
-  if (!renderer.ok()) return renderer.status().WithContext("rendered imagery");
+  if (!renderer.ok()) return renderer.status().WithContext("rendered imagery (--lighting_change, --pixel_noise)");
   choice.renderer = *renderer;
   scenario->screen_registrations = 1;
   choice.description = "rendered imagery: texture " + source + ", " + std::to_string(options.width) + "x" +

@@ -11,11 +11,31 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
+survey::KeyframeRegistration ToKeyframeRegistration(const imagery::TwoViewRegistration& registration,
+                                                    imagery::RegistrationModel model) {
+  survey::KeyframeRegistration result;
+  result.success = registration.success;
+  result.reason = registration.reason;
+  result.inliers = registration.inliers;
+  if (result.success && model == imagery::RegistrationModel::kHomography && !registration.homography_pose_found) {
+    result.success = false;
+    result.reason = "no decomposition of the homography keeps the surface in front of both cameras with parallax";
+  }
+  result.measurement.azimuth = registration.azimuth;
+  result.measurement.elevation = registration.elevation;
+  result.measurement.R_ca_cb = registration.R_ca_cb;
+  return result;
+}
+
 RenderedImagery::RenderedImagery(std::shared_ptr<const SurveyRenderer> renderer, unsigned seed,
                                  RenderedImageryOptions options)
     : renderer_(std::move(renderer)), seed_(seed), options_(options), vocabulary_(options.saliency) {}
 
 StatusOr<double> RenderedImagery::Capture(NodeId id, const Pose3& T_w_v) {
+  if (options_.registration_features < 8) {
+    return InvalidArgumentError("RenderedImageryOptions.registration_features must be >= 8, got " +
+                                std::to_string(options_.registration_features));
+  }
   if (id != static_cast<NodeId>(features_.size())) {
     return InvalidArgumentError("keyframe " + std::to_string(id) + " captured out of order (expected " +
                                 std::to_string(features_.size()) + ")");
@@ -46,19 +66,7 @@ StatusOr<survey::KeyframeRegistration> RenderedImagery::Register(NodeId target, 
                                                    renderer_->intrinsics(), options_.registration));
   ++timings_.registrations;
   timings_.registration_seconds += SecondsSince(start);
-  survey::KeyframeRegistration result;
-  result.success = registration.success;
-  result.reason = registration.reason;
-  if (result.success && options_.registration.model == imagery::RegistrationModel::kHomography &&
-      !registration.homography_pose_found) {
-    result.success = false;
-    result.reason = "no decomposition of the homography keeps the surface in front of both cameras";
-  }
-  result.inliers = registration.inliers;
-  result.measurement.azimuth = registration.azimuth;
-  result.measurement.elevation = registration.elevation;
-  result.measurement.R_ca_cb = registration.R_ca_cb;
-  return result;
+  return ToKeyframeRegistration(registration, options_.registration.model);
 }
 
 }  // namespace oasis::rendered_survey

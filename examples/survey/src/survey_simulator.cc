@@ -275,11 +275,12 @@ StatusOr<bool> SurveySimulator::Impl::Register(NodeId target, NodeId current, do
     OASIS_ASSIGN_OR_RETURN(const KeyframeRegistration registered, imagery_->Register(target, current));
     if (!registered.success) return false;
     *measurement = registered.measurement;
-    // Graded against the truth, which SLAM never sees.
-    OASIS_ASSIGN_OR_RETURN(const CameraRegistrationMeasurement truth,
-                           CameraRegistrationFactor::Predict(T_target, T_true_, T_v_c_));
-    const RegistrationError error = CompareRegistrations(truth, *measurement);
+    // Graded against the truth, which SLAM never sees (ungraded, NaN, where the true bearing is
+    // singular).
     record->inliers = registered.inliers;
+    const StatusOr<CameraRegistrationMeasurement> truth = CameraRegistrationFactor::Predict(T_target, T_true_, T_v_c_);
+    if (!truth.ok()) return true;
+    const RegistrationError error = CompareRegistrations(*truth, *measurement);
     record->bearing_error = error.bearing;
     record->rotation_error = error.rotation;
     record->false_match = record->bearing_error > kFalseMatchBearing || record->rotation_error > kFalseMatchRotation;

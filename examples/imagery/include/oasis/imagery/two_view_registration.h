@@ -59,7 +59,9 @@ struct TwoViewRegistration {
   Eigen::Matrix<double, 5, 5> covariance = Eigen::Matrix<double, 5, 5>::Zero();
   // Homography: image a → image b, pixels.
   Eigen::Matrix3d homography = Eigen::Matrix3d::Identity();
-  bool homography_pose_found = false;  // a decomposition kept the points in front of both cameras
+  // A decomposition kept the points in front of both cameras with a parallax |t|/d ≥ 0.05 (the
+  // baseline over the distance to the plane; less makes the bearing mostly noise).
+  bool homography_pose_found = false;
 };
 
 // An image's ORB keypoints and descriptors, detected once and registered many times.

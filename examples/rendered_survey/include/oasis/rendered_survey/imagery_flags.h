@@ -22,13 +22,18 @@ struct ImageryChoice {
   std::unique_ptr<survey::KeyframeImagery> Make(unsigned seed) const;
 };
 
+// Runs on several threads each render and register their own images: OpenCV's worker threads
+// would then only oversubscribe the cores, so with more than one run they are turned off.
+void ShareCoresWithParallelRuns(int parallel_runs);
+
 // The renderer's survey texture as a PNG (the surface the images are rendered from).
 Status WriteTexturePicture(const SurveyRenderer& renderer, const std::string& path);
 
 // From the flags, for `scenario`. Rendered imagery also turns on SLAM's registration screening
 // (scenario->screen_registrations = 1): registrations computed from images have outliers, as on
 // the robot (docs/rendered_imagery.md has the measured errors). InvalidArgument naming the flag
-// and its value; NotFound for a texture that cannot be read.
+// and its value (also for a rendered-imagery flag given with synthetic imagery); NotFound for a
+// texture that cannot be read.
 StatusOr<ImageryChoice> ImageryFromFlags(survey::Scenario* scenario);
 
 }  // namespace oasis::rendered_survey

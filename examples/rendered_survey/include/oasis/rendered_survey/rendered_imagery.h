@@ -19,7 +19,7 @@ namespace oasis::rendered_survey {
 struct RenderedImageryOptions {
   imagery::SaliencyOptions saliency;
   imagery::RegistrationOptions registration = DefaultRegistration();
-  int registration_features = 1000;  // ORB features kept per image, ≥ 8
+  int registration_features = 1000;  // ORB features kept per image, ≥ 8 (RenderedImagery checks)
   // Our choice for 320 × 240 survey images of a planar surface: the homography model, a 1 px
   // RANSAC threshold and 60 inliers (bench_imagery: with 40–60 inliers the median bearing error
   // was 2.6°, with 60–80 0.9°).
@@ -31,6 +31,11 @@ struct RenderedImageryOptions {
     return options;
   }
 };
+
+// What a two-view registration gives SLAM: unsuccessful unless it registered and, for the
+// homography model, its decomposition found the pose.
+survey::KeyframeRegistration ToKeyframeRegistration(const imagery::TwoViewRegistration& registration,
+                                                    imagery::RegistrationModel model);
 
 class RenderedImagery final : public survey::KeyframeImagery {
  public:

@@ -11,8 +11,10 @@
 // above saliency_sharp (their salient patches), a linear share between.
 // Pixel (c, r) is the map point (World::MapOf's frame) origin + (c, r) / pixels_per_metre. The
 // photograph is scaled by `photo_scale` and centred on the chart; where it does not reach, it is
-// continued by reflection (reflected copies do not register with the original, so they add no
-// false loop closures).
+// continued by reflection. A mirrored copy does not register with the original (ORB is not
+// mirror-invariant), but reflection repeats the photograph exactly every two photo widths (about
+// 27 m at hull-large's resolution): harmless while SLAM's drift stays far below that, since only
+// keyframes within a footprint of each other (by the estimate) are registered.
 #pragma once
 
 #include <cstdint>

@@ -4,7 +4,8 @@
 //
 // The simulator captures every keyframe's image from the vehicle's true pose and asks for the
 // registrations SLAM proposes; what comes back is all SLAM sees. The implementation with
-// OpenCV-rendered images is oasis::rendered_survey (examples/imagery/rendered_imagery.h).
+// OpenCV-rendered images is oasis::rendered_survey
+// (examples/rendered_survey/include/oasis/rendered_survey/rendered_imagery.h).
 #pragma once
 
 #include <memory>

@@ -52,7 +52,7 @@ struct Scenario {
   double keyframe_spacing = 0.5;    // Δd, metres between keyframes, > 0
   double depth = 5.0;               // seafloor: survey depth; hull: top trackline's depth; ≥ 0
   double standoff = 1.5;            // hull only: distance from the hull, metres, > 0
-  double altitude = 2.0;            // seafloor only: height above the seafloor (world z = −(depth + altitude)), metres, > 0
+  double altitude = 2.0;            // seafloor only: the vehicle's height above the seafloor (at world z = −(depth + altitude)), metres, > 0
   HullTracklines hull_tracklines = HullTracklines::kHorizontal;  // hull only
   double speed = 0.25;              // metres per second (keyframe time stamps only), > 0
 

@@ -16,8 +16,9 @@
 namespace oasis::survey {
 
 // Registrations need a baseline: keyframes closer than this (metres) are not tried (the 5-DOF
-// bearing is ill-defined near pure rotation), by the SLAM estimate when proposing and by the
-// truth when simulating the attempt.
+// bearing is ill-defined near pure rotation), by the SLAM estimate when proposing and, with the
+// synthetic model, by the truth when simulating the attempt (image registrations need parallax
+// of their own: two_view_registration.h).
 inline constexpr double kMinimumRegistrationBaseline = 0.2;
 
 struct KeyframeMeasurement {

@@ -51,8 +51,11 @@ struct RegistrationRecord {
   double rotation_error = std::nan("");
 };
 
-// Image registrations this far off the truth count as false matches (our choice: 3° and 1°,
-// beyond any correct registration of the rendered imagery, tests/imagery/rendered_imagery_test).
+// Image registrations this far off the truth are counted in false_loop_closures (our grading
+// threshold, 3° and 1°: correct registrations of the rendered imagery are within 0.6° and 0.3°
+// for well-overlapping test pairs, but about 10 % of all correct ones exceed it — bench_imagery,
+// docs/rendered_imagery.md — so with images the count means "inaccurate or false", and is not
+// comparable with the synthetic model's injected false matches).
 inline constexpr double kFalseMatchBearing = 3.0 * M_PI / 180.0;
 inline constexpr double kFalseMatchRotation = 1.0 * M_PI / 180.0;
 
