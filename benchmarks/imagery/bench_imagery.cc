@@ -153,7 +153,7 @@ int Main() {
       const double ms = Milliseconds(start);
       if (!registration.ok()) return Fail(2, registration.status());
       const survey::KeyframeRegistration outcome =
-          rendered_survey::ToKeyframeRegistration(*registration, options.registration.model);
+          rendered_survey::ToKeyframeRegistration(*registration);
       const bool success = outcome.success;
       Bin& slot = bins[bin];
       if (!(views[a].salient && views[b].salient)) {

@@ -2,11 +2,12 @@
 //
 //   oasis_register --a=IMG --b=IMG [--fx= --fy= --cx= --cy=] --model=essential|homography [--json=OUT]
 //
-// Prints and writes `success`, `inliers`, `matches` and, for essential, `azimuth`, `elevation`,
-// `roll`, `pitch`, `yaw` (rad: camera b's baseline direction and rotation in camera a), for
-// homography `homography` (3×3 row-major, a's pixels to b's) and, when its decomposition finds the
-// pose, the same five angles. Without intrinsics, f = the larger
-// image side and the principal point at the centre. Exit codes: 0 ran (registered or not), 1 bad
+// Prints and writes `success`, `inliers`, `matches`; when a pose was found (essential, or the
+// homography's decomposition) `azimuth`, `elevation`, `roll`, `pitch`, `yaw` (rad: camera b's
+// baseline direction and rotation in camera a) and `covariance` (5×5 row-major, rough); for
+// homography `homography` (3×3 row-major, a's pixels to b's). RANSAC's threshold is 1.5 px for
+// essential and 3 px for homography. Without intrinsics, f = the larger image side and the
+// principal point at the centre. Exit codes: 0 ran (registered or not), 1 bad
 // input (a missing or unreadable image, different sizes, bad intrinsics or flags).
 #include <gflags/gflags.h>
 #include <glog/logging.h>
@@ -14,6 +15,7 @@
 #include <cstdio>
 
 #include "oasis/core/atomic_file.h"
+#include "oasis/core/so3.h"
 #include "oasis/examples/json_writer.h"
 #include "oasis/imagery/image_saliency.h"
 #include "oasis/imagery/two_view_registration.h"
@@ -68,13 +70,15 @@ int main(int argc, char** argv) {
               result->inliers, result->matches);
   // The 5-DOF measurement: from the essential matrix, or from the homography's decomposition
   // when one keeps the points in front of both cameras.
-  if (options.model == RegistrationModel::kEssential || result->homography_pose_found) {
+  if (result->pose_found) {
+    const Eigen::Vector3d rpy = oasis::RollPitchYaw(result->R_ca_cb.toRotationMatrix());
     json.Key("azimuth").Double(result->azimuth).Key("elevation").Double(result->elevation)
-        .Key("roll").Double(result->roll_pitch_yaw.x()).Key("pitch").Double(result->roll_pitch_yaw.y())
-        .Key("yaw").Double(result->roll_pitch_yaw.z());
+        .Key("roll").Double(rpy.x()).Key("pitch").Double(rpy.y()).Key("yaw").Double(rpy.z());
+    json.Key("covariance").BeginArray();
+    for (int k = 0; k < 25; ++k) json.Double(result->covariance(k / 5, k % 5));
+    json.EndArray();
     std::printf("azimuth %.4f elevation %.4f roll %.4f pitch %.4f yaw %.4f (rad)\n", result->azimuth,
-                result->elevation, result->roll_pitch_yaw.x(), result->roll_pitch_yaw.y(),
-                result->roll_pitch_yaw.z());
+                result->elevation, rpy.x(), rpy.y(), rpy.z());
   }
   if (options.model == RegistrationModel::kHomography) {
     json.Key("homography").BeginArray();

@@ -9,7 +9,8 @@
 // each run's own files in DIR/<strategy>-seed<K>/ (as oasis_survey --out). Runs go on
 // --jobs threads. With --imagery=rendered every run takes its saliency and registrations from
 // rendered images (imagery_flags.h); DIR/texture.png is then the surface they are rendered from,
-// and the table adds the median errors of the loop closures against the truth. Exit codes: 0 ok, 1 bad input, 2 simulation failure.
+// and a second table gives the image costs and the loop closures' errors against the truth.
+// Exit codes: 0 ok, 1 bad input, 2 simulation failure.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
@@ -63,11 +64,7 @@ void PrintImageryCosts(const std::vector<Run>& runs, const std::vector<Strategy>
     int false_matches = 0;
     for (const Run& run : runs) {
       if (run.strategy != strategy) continue;
-      const ImageryTimings& t = run.result->imagery_timings;
-      total.images += t.images;
-      total.registrations += t.registrations;
-      total.capture_seconds += t.capture_seconds;
-      total.registration_seconds += t.registration_seconds;
+      total += run.result->imagery_timings;
       const SurveySummary s = run.result->Summarize();
       bearing.push_back(s.median_bearing_error);
       rotation.push_back(s.median_rotation_error);
@@ -195,10 +192,7 @@ int main(int argc, char** argv) {
       json.Key("median_uncertainty_relative_error").Double(errors.median_uncertainty_relative_error);
       json.Key("median_length_relative_error").Double(errors.median_length_relative_error);
       json.Key("wall_seconds").Double(run.result->wall_seconds);
-      const ImageryTimings& t = run.result->imagery_timings;
-      json.Key("images").Int(t.images).Key("image_capture_seconds").Double(t.capture_seconds);
-      json.Key("registrations_computed").Int(t.registrations);
-      json.Key("registration_seconds").Double(t.registration_seconds);
+      WriteImageryField(*run.result, &json);
       json.EndObject();
     }
     json.EndArray().EndObject();

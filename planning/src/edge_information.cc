@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "oasis/core/so3.h"
 #include "oasis/factors/attitude_factor.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/depth_factor.h"
@@ -99,12 +100,6 @@ Eigen::MatrixXd MeasurementRoot(const std::vector<FactorInformation>& on_pose,
   return SquareRoot(omega);
 }
 
-// Roll and pitch (ZYX Euler) of a rotation.
-Eigen::Vector2d RollPitch(const Eigen::Quaterniond& rotation) {
-  const Eigen::Matrix3d R = rotation.toRotationMatrix();
-  return Eigen::Vector2d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)));
-}
-
 }  // namespace
 
 double EdgeInformation::expected_registrations() const {
@@ -167,7 +162,7 @@ StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3&
       measurements.push_back(std::move(information));
     }
     if (!problem.attitude_information.isZero(0.0)) {
-      const Eigen::Vector2d roll_pitch = RollPitch(pose.rotation);
+      const Eigen::Vector2d roll_pitch = RollPitchYaw(pose.rotation.toRotationMatrix()).head<2>();
       OASIS_ASSIGN_OR_RETURN(
           const AttitudeFactor attitude,
           AttitudeFactor::Create(roll_pitch.x(), roll_pitch.y(), problem.attitude_information));

@@ -60,6 +60,7 @@ void RrgPlanner::Clear() {
   roadmap_.Clear();
   candidates_.Clear();
   queue_.clear();
+  pending_connections_.clear();
   initialized_ = false;
   goal_vertex_ = explore_candidate_ = best_candidate_ = -1;
   max_cost_ = 0.0;
@@ -152,8 +153,22 @@ Status RrgPlanner::Initialize() {
 }
 
 // One RRG iteration: sample, extend the nearest vertex toward it, connect the near vertices both
-// ways, and propagate the candidates the new edges open up.
+// ways, and propagate the candidates the new edges open up. An iteration interrupted among its
+// connections leaves the rest pending: the next call makes them before it samples again.
 Status RrgPlanner::Iterate() {
+  if (pending_connections_.empty()) OASIS_RETURN_IF_ERROR(SampleVertex());
+  while (!pending_connections_.empty()) {
+    if (Interrupted()) return Status::Ok();
+    const auto [neighbour, added] = pending_connections_.front();
+    OASIS_RETURN_IF_ERROR(Connect(neighbour, added, /*on_chain=*/false));
+    OASIS_RETURN_IF_ERROR(Connect(added, neighbour, /*on_chain=*/false));
+    pending_connections_.pop_front();
+  }
+  return ProcessQueue();
+}
+
+// Adds the vertex a uniform sample extends to and queues its connections to its near vertices.
+Status RrgPlanner::SampleVertex() {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const SurveyRegion& region = problem_->region;
   const Pose3& root = roadmap_.vertex(0).pose;
@@ -173,16 +188,11 @@ Status RrgPlanner::Iterate() {
       roadmap_.AddVertex(Pose3(roadmap_.vertex(nearest).pose.translation + step, root.rotation), -1);
 
   const Eigen::Vector3d position = roadmap_.vertex(added).pose.translation;
-  std::vector<int> neighbours = {nearest};
+  pending_connections_.push_back({nearest, added});
   for (int v : roadmap_.Near(position, options_.near_radius, {nearest, added})) {
-    neighbours.push_back(v);
+    pending_connections_.push_back({v, added});
   }
-  for (int v : neighbours) {
-    if (Interrupted()) return Status::Ok();  // the candidates queued so far wait for the next call
-    OASIS_RETURN_IF_ERROR(Connect(v, added, /*on_chain=*/false));
-    OASIS_RETURN_IF_ERROR(Connect(added, v, /*on_chain=*/false));
-  }
-  return ProcessQueue();
+  return Status::Ok();
 }
 
 Status RrgPlanner::ProcessQueue() {
@@ -371,12 +381,13 @@ StatusOr<PlanResult> RrgPlanner::Solve(const TerminationCondition& condition) {
   std::string reason;
   running_ = &running;
   while ((reason = running.Reason(iterations)).empty()) {
+    const bool resuming = !pending_connections_.empty();  // finishes an interrupted iteration
     const Status iterated = Iterate();
     if (!iterated.ok()) {
       running_ = nullptr;
       return failed(iterated);
     }
-    ++iterations;
+    if (!resuming) ++iterations;
   }
   running_ = nullptr;
   stats_.iterations += iterations;

@@ -144,5 +144,16 @@ TEST(SO3Test, JacobiansAreContinuousAtTheSeriesSwitch) {
   EXPECT_LT((LogQuaternion(ExpQuaternion(above)) - above).norm(), 1e-20);
 }
 
+TEST(SO3Test, RollPitchYawInvertsTheZyxComposition) {
+  for (const Eigen::Vector3d& rpy : {Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d(-3.0, 1.5, 2.9),
+                                    Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(2.0, -1.2, -3.1)}) {
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    EXPECT_LT((RollPitchYaw(R) - rpy).norm(), 1e-12) << rpy.transpose();
+  }
+}
+
 }  // namespace
 }  // namespace oasis

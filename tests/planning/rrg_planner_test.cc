@@ -201,6 +201,12 @@ TEST(RrgPlannerTest, InterruptedSlicesGoOnWhereTheyStopped) {
   ASSERT_TRUE(finished.ok()) << finished.status().ToString();
   EXPECT_EQ(finished->status, PlannerStatus::kIterationsDone);
   EXPECT_EQ(finished->stats.iterations, iterations + 3);
+  // No interruption may lose an edge: the roadmap is the one the same iterations make unbroken.
+  RrgPlanner unbroken(SmallEventOptions());
+  ASSERT_TRUE(unbroken.Setup(fixture->problem).ok());
+  ASSERT_TRUE(unbroken.Solve(TerminationCondition::Iterations(finished->stats.iterations)).ok());
+  EXPECT_EQ(planner.roadmap().num_vertices(), unbroken.roadmap().num_vertices());
+  EXPECT_EQ(planner.roadmap().num_edges(), unbroken.roadmap().num_edges());
   for (int c = 0; c < planner.candidates().size(); ++c) {
     const Candidate& candidate = planner.candidates()[c];
     if (!candidate.pruned) {

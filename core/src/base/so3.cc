@@ -1,5 +1,6 @@
 #include "oasis/core/so3.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace oasis {
@@ -65,6 +66,11 @@ Eigen::Matrix3d RightJacobianInverseSO3(const Eigen::Vector3d& phi) {
                        ? 1.0 / 12.0 + theta2 / 720.0
                        : 1.0 / theta2 - 1.0 / (2.0 * theta * std::tan(0.5 * theta));
   return Eigen::Matrix3d::Identity() + 0.5 * K + c * K * K;
+}
+
+Eigen::Vector3d RollPitchYaw(const Eigen::Matrix3d& R) {
+  return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+                         std::atan2(R(1, 0), R(0, 0)));
 }
 
 }  // namespace oasis

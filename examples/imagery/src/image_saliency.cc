@@ -1,5 +1,7 @@
 #include "oasis/imagery/image_saliency.h"
 
+#include "oasis/imagery/two_view_registration.h"
+
 #include <cmath>
 #include <map>
 
@@ -27,15 +29,8 @@ StatusOr<cv::Mat> ReadGrayImage(const std::string& path) {
 
 StatusOr<ImageSaliency> SaliencyVocabulary::Add(const cv::Mat& image) {
   OASIS_RETURN_IF_ERROR(options_.Validate());
-  if (image.empty()) return InvalidArgumentError("the image is empty");
-  cv::Mat gray = image;
-  if (image.channels() == 3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  if (gray.depth() != CV_8U || gray.channels() != 1) {
-    return InvalidArgumentError("the image must be 8-bit grayscale or colour");
-  }
-  std::vector<cv::KeyPoint> keypoints;
-  cv::Mat descriptors;
-  cv::ORB::create(options_.max_features)->detectAndCompute(gray, cv::noArray(), keypoints, descriptors);
+  OASIS_ASSIGN_OR_RETURN(const ImageFeatures features, DetectFeatures(image, options_.max_features));
+  const cv::Mat& descriptors = features.descriptors;
   ++images_;
   ImageSaliency saliency;
   saliency.features = descriptors.rows;

@@ -38,11 +38,6 @@ void Match(const ImageFeatures& a, const ImageFeatures& b, double ratio,
   }
 }
 
-Eigen::Vector3d RollPitchYaw(const Eigen::Matrix3d& R) {
-  return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
-                         std::atan2(R(1, 0), R(0, 0)));
-}
-
 // Features made elsewhere than DetectFeatures must still be what Match reads.
 Status CheckFeatures(const ImageFeatures& features, const char* which) {
   const std::string name = std::string("features ") + which;
@@ -75,7 +70,7 @@ void SetRelativePose(const cv::Mat& R, const cv::Mat& t, TwoViewRegistration* re
   result->azimuth = std::atan2(baseline.y(), baseline.x());
   result->elevation = std::atan2(baseline.z(), std::hypot(baseline.x(), baseline.y()));
   result->R_ca_cb = Eigen::Quaterniond(R_b_a.transpose()).normalized();
-  result->roll_pitch_yaw = RollPitchYaw(R_b_a.transpose());
+  result->pose_found = true;
 }
 
 // The decomposition's translation is t/d, the baseline over the distance to the plane: below this
@@ -100,9 +95,7 @@ void SetPoseFromHomography(const cv::Mat& H, const cv::Matx33d& K, const std::ve
     if (cv::norm(translations[k]) < kMinimumParallax) continue;  // too little baseline for a bearing
     if (best < 0 || std::abs(normals[k].at<double>(2)) > std::abs(normals[best].at<double>(2))) best = k;
   }
-  if (best < 0) return;
-  SetRelativePose(rotations[best], translations[best], result);
-  result->homography_pose_found = true;
+  if (best >= 0) SetRelativePose(rotations[best], translations[best], result);
 }
 
 }  // namespace
@@ -163,8 +156,7 @@ StatusOr<ImageFeatures> DetectFeatures(const cv::Mat& image, int max_features, b
 StatusOr<TwoViewRegistration> RegisterImages(const cv::Mat& a, const cv::Mat& b,
                                              const CameraIntrinsics& intrinsics,
                                              const RegistrationOptions& options) {
-  OASIS_RETURN_IF_ERROR(options.Validate());
-  if (a.empty() || b.empty()) return InvalidArgumentError(std::string("image ") + (a.empty() ? "a" : "b") + " is empty");
+  OASIS_RETURN_IF_ERROR(options.Validate());  // before detecting: max_features
   StatusOr<ImageFeatures> features_a = DetectFeatures(a, options.max_features);
   if (!features_a.ok()) return features_a.status().WithContext("image a");
   StatusOr<ImageFeatures> features_b = DetectFeatures(b, options.max_features);
@@ -199,9 +191,10 @@ StatusOr<TwoViewRegistration> RegisterFeatures(const ImageFeatures& a, const Ima
   const cv::Matx33d K(intrinsics.fx, 0, intrinsics.cx, 0, intrinsics.fy, intrinsics.cy, 0, 0, 1);
   if (options.model == RegistrationModel::kHomography) {
     cv::Mat H = cv::findHomography(points_a, points_b, cv::RANSAC, options.ransac_pixels, inlier_mask);
-    std::vector<cv::Point2f> close_a, close_b;
-    if (!H.empty()) {  // refit to the inliers within a third of the threshold: least squares + LM
-      std::vector<cv::Point2f> mapped;
+    if (!H.empty()) {
+      result.inliers = cv::countNonZero(inlier_mask);
+      // Refit to the inliers within a third of the threshold (least squares + LM), then decompose.
+      std::vector<cv::Point2f> mapped, close_a, close_b;
       cv::perspectiveTransform(points_a, mapped, H);
       for (size_t k = 0; k < points_a.size(); ++k) {
         if (cv::norm(mapped[k] - points_b[k]) < options.ransac_pixels / 3.0) {
@@ -210,9 +203,6 @@ StatusOr<TwoViewRegistration> RegisterFeatures(const ImageFeatures& a, const Ima
         }
       }
       if (static_cast<int>(close_a.size()) >= options.min_inliers) H = cv::findHomography(close_a, close_b, 0);
-    }
-    result.inliers = H.empty() ? 0 : cv::countNonZero(inlier_mask);
-    if (!H.empty()) {
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) result.homography(r, c) = H.at<double>(r, c);
       }

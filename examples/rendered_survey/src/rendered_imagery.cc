@@ -11,15 +11,15 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-survey::KeyframeRegistration ToKeyframeRegistration(const imagery::TwoViewRegistration& registration,
-                                                    imagery::RegistrationModel model) {
+survey::KeyframeRegistration ToKeyframeRegistration(const imagery::TwoViewRegistration& registration) {
   survey::KeyframeRegistration result;
   result.success = registration.success;
   result.reason = registration.reason;
   result.inliers = registration.inliers;
-  if (result.success && model == imagery::RegistrationModel::kHomography && !registration.homography_pose_found) {
+  if (result.success && !registration.pose_found) {
     result.success = false;
-    result.reason = "no decomposition of the homography keeps the surface in front of both cameras with parallax";
+    result.reason = "no pose: no decomposition of the homography keeps the surface in front of both cameras "
+                    "with parallax";
   }
   result.measurement.azimuth = registration.azimuth;
   result.measurement.elevation = registration.elevation;
@@ -66,7 +66,7 @@ StatusOr<survey::KeyframeRegistration> RenderedImagery::Register(NodeId target, 
                                                    renderer_->intrinsics(), options_.registration));
   ++timings_.registrations;
   timings_.registration_seconds += SecondsSince(start);
-  return ToKeyframeRegistration(registration, options_.registration.model);
+  return ToKeyframeRegistration(registration);
 }
 
 }  // namespace oasis::rendered_survey

@@ -32,6 +32,14 @@ void WriteSummaryFields(const SurveySummary& summary, JsonWriter* json) {
   json->Key("median_rotation_error_rad").Double(summary.median_rotation_error);
 }
 
+void WriteImageryField(const SurveyResult& result, JsonWriter* json) {
+  const ImageryTimings& t = result.imagery_timings;
+  json->Key("imagery").BeginObject().Key("mode").String(result.imagery);
+  json->Key("images").Int(t.images).Key("registrations").Int(t.registrations);
+  json->Key("capture_seconds").Double(t.capture_seconds).Key("registration_seconds").Double(t.registration_seconds);
+  json->EndObject();
+}
+
 SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries) {
   const auto median_of = [&](auto field) {
     std::vector<double> values;
@@ -78,11 +86,7 @@ std::string SummaryJson(const SurveyResult& result) {
   json.Key("seed").Int(result.seed);
   json.Key("threshold_m_rad").Double(result.threshold);
   json.Key("wall_seconds").Double(result.wall_seconds);
-  json.Key("imagery").BeginObject().Key("mode").String(result.imagery);
-  const ImageryTimings& t = result.imagery_timings;
-  json.Key("images").Int(t.images).Key("registrations").Int(t.registrations);
-  json.Key("capture_seconds").Double(t.capture_seconds).Key("registration_seconds").Double(t.registration_seconds);
-  json.EndObject();
+  WriteImageryField(result, &json);
   json.Key("prediction").BeginObject();
   json.Key("events_compared").Int(errors.events);
   json.Key("median_uncertainty_relative_error").Double(errors.median_uncertainty_relative_error);

@@ -26,13 +26,6 @@ constexpr double kRegionMargin = 1.0;
 // A runaway guard: a survey stops with an error after this many times the policy's keyframes.
 constexpr int kMaxKeyframeFactor = 20;
 
-// Roll and pitch of R_w_v (ZYX Euler angles, as AttitudeFactor measures them).
-void RollPitch(const Eigen::Quaterniond& rotation, double* roll, double* pitch) {
-  const Eigen::Matrix3d R = rotation.toRotationMatrix();
-  *pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  *roll = std::atan2(R(2, 1), R(2, 2));
-}
-
 // A pending planning event: resolved when exploration reaches the end of its look-ahead.
 struct PendingEvent {
   int index = 0;             // into planning_events
@@ -202,8 +195,8 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
   }
   const Eigen::Vector2d chart = world_.ChartOf(T_true_.translation);
   const double true_saliency = world_.TrueSaliency(chart.x(), chart.y());
-  double roll = 0.0, pitch = 0.0;
-  RollPitch(T_true_.rotation, &roll, &pitch);
+  const Eigen::Vector3d rpy = RollPitchYaw(T_true_.rotation.toRotationMatrix());  // as AttitudeFactor measures
+  const double roll = rpy.x(), pitch = rpy.y();
   measurement.depth = T_true_.translation.z() + Gaussian(scenario_.depth_sigma);
   measurement.roll = roll + Gaussian(scenario_.attitude_sigma);
   measurement.pitch = pitch + Gaussian(scenario_.attitude_sigma);

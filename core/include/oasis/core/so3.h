@@ -24,4 +24,8 @@ inline Eigen::Matrix3d LeftJacobianInverseSO3(const Eigen::Vector3d& phi) {
   return RightJacobianInverseSO3(-phi);
 }
 
+// ZYX Euler angles (roll, pitch, yaw) of R = Rz(yaw) Ry(pitch) Rx(roll), the convention of the
+// attitude factor; pitch ∈ [−π/2, π/2].
+Eigen::Vector3d RollPitchYaw(const Eigen::Matrix3d& R);
+
 }  // namespace oasis

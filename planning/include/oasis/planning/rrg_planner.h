@@ -13,7 +13,8 @@
 // out gives the best plan so far with status kTimeout. The time budget and the stop flag are
 // polled before every edge the roadmap makes and every candidate the queue propagates, so an
 // event overruns its budget by at most one of those (an interrupted iteration leaves its
-// remaining work queued); the iteration budget counts whole iterations. Solve may be called again
+// remaining connections and candidates queued, and the next Solve finishes them before it samples
+// again); the iteration budget counts whole iterations. Solve may be called again
 // to continue; Clear() forgets the event. The same seed and iteration budget give the same plan.
 #pragma once
 
@@ -123,6 +124,7 @@ class RrgPlanner {
 
   Status Initialize();
   Status Iterate();
+  Status SampleVertex();
   Status Connect(int from, int to, bool on_chain);
   Status ProcessQueue();
   Status Propagate(int candidate, int edge);
@@ -148,6 +150,7 @@ class RrgPlanner {
   Roadmap roadmap_;
   CandidateTree candidates_;
   std::deque<QueueItem> queue_;
+  std::deque<std::pair<int, int>> pending_connections_;  // (near vertex, new vertex) still to connect
   bool initialized_ = false;
   int goal_vertex_ = -1;         // the last look-ahead vertex
   int explore_candidate_ = -1;   // the chain-only candidate at the goal

@@ -51,17 +51,17 @@ struct TwoViewRegistration {
   std::string reason;             // why not, when unsuccessful
   int matches = 0;                // after the ratio test
   int inliers = 0;
-  // The measurement and its covariance (azimuth, elevation, rotation vector), rad²; for the
-  // homography model valid only when homography_pose_found.
+  // The measurement, valid when pose_found: the essential matrix gave a pose, or (homography) a
+  // decomposition kept the points in front of both cameras with a parallax |t|/d ≥ 0.05 (the
+  // baseline over the distance to the plane; less makes the bearing mostly noise).
+  bool pose_found = false;
   double azimuth = 0.0, elevation = 0.0;
   Eigen::Quaterniond R_ca_cb = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d roll_pitch_yaw = Eigen::Vector3d::Zero();  // of R_ca_cb, ZYX
+  // A rough estimate of its covariance (azimuth, elevation, rotation vector), rad²: RANSAC's
+  // pixel threshold over the focal length, averaged down by the inliers (oasis_register prints it).
   Eigen::Matrix<double, 5, 5> covariance = Eigen::Matrix<double, 5, 5>::Zero();
   // Homography: image a → image b, pixels.
   Eigen::Matrix3d homography = Eigen::Matrix3d::Identity();
-  // A decomposition kept the points in front of both cameras with a parallax |t|/d ≥ 0.05 (the
-  // baseline over the distance to the plane; less makes the bearing mostly noise).
-  bool homography_pose_found = false;
 };
 
 // An image's ORB keypoints and descriptors, detected once and registered many times.

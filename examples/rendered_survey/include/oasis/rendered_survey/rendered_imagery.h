@@ -32,10 +32,8 @@ struct RenderedImageryOptions {
   }
 };
 
-// What a two-view registration gives SLAM: unsuccessful unless it registered and, for the
-// homography model, its decomposition found the pose.
-survey::KeyframeRegistration ToKeyframeRegistration(const imagery::TwoViewRegistration& registration,
-                                                    imagery::RegistrationModel model);
+// What a two-view registration gives SLAM: unsuccessful unless it registered and found the pose.
+survey::KeyframeRegistration ToKeyframeRegistration(const imagery::TwoViewRegistration& registration);
 
 class RenderedImagery final : public survey::KeyframeImagery {
  public:

@@ -11,6 +11,8 @@ namespace oasis::survey {
 
 // The summary keys (path_length_m, exploration_mean_uncertainty_fraction, …) into an open object.
 void WriteSummaryFields(const SurveySummary& summary, JsonWriter* json);
+// `"imagery": {"mode", "images", "registrations", "capture_seconds", "registration_seconds"}` of a run.
+void WriteImageryField(const SurveyResult& result, JsonWriter* json);
 // The median of the finite values (the mean of the middle two for an even count); NaN if none.
 double Median(std::vector<double> values);
 // The median over runs of every summary key (oasis_compare).

@@ -22,6 +22,14 @@ struct ImageryTimings {
   int registrations = 0;
   double capture_seconds = 0.0;       // rendering, saliency and features, all images
   double registration_seconds = 0.0;  // all registrations
+
+  ImageryTimings& operator+=(const ImageryTimings& other) {
+    images += other.images;
+    registrations += other.registrations;
+    capture_seconds += other.capture_seconds;
+    registration_seconds += other.registration_seconds;
+    return *this;
+  }
 };
 
 struct KeyframeRecord {
