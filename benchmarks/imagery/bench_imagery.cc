@@ -32,6 +32,7 @@
 #include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/rendered_survey/rendered_imagery.h"
 #include "oasis/survey/scenario_choice.h"
+#include "oasis/survey/survey_output.h"
 
 DEFINE_string(scenario, "", "built-in scenario (default basin-band)");
 DEFINE_int32(views, 200, "random views over the chart");
@@ -50,12 +51,6 @@ int Fail(int code, const Status& status) {
 
 double Milliseconds(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-double Percentile(std::vector<double> values, double q) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  return values[std::min(values.size() - 1, static_cast<size_t>(q * values.size()))];
 }
 
 struct View {
@@ -119,15 +114,15 @@ int Main() {
   for (int salient = 1; salient >= 0; --salient) {
     const char* name = salient ? "salient (true S >= 0.5)" : "non-salient (blurred)";
     std::printf("%-32s %6zu %5.2f/%-5.2f %5.2f/%-5.2f %5.2f/%-5.2f %8.3f\n", name, render_ms[salient].size(),
-                Percentile(render_ms[salient], 0.5), Percentile(render_ms[salient], 0.9),
-                Percentile(saliency_ms[salient], 0.5), Percentile(saliency_ms[salient], 0.9),
-                Percentile(features_ms[salient], 0.5), Percentile(features_ms[salient], 0.9),
-                Percentile(s_l[salient], 0.5));
+                survey::Quantile(render_ms[salient], 0.5), survey::Quantile(render_ms[salient], 0.9),
+                survey::Quantile(saliency_ms[salient], 0.5), survey::Quantile(saliency_ms[salient], 0.9),
+                survey::Quantile(features_ms[salient], 0.5), survey::Quantile(features_ms[salient], 0.9),
+                survey::Quantile(s_l[salient], 0.5));
     json.BeginObject().Key("views").String(name).Key("count").Int(static_cast<long>(render_ms[salient].size()));
-    json.Key("render_ms_median").Double(Percentile(render_ms[salient], 0.5));
-    json.Key("saliency_ms_median").Double(Percentile(saliency_ms[salient], 0.5));
-    json.Key("features_ms_median").Double(Percentile(features_ms[salient], 0.5));
-    json.Key("local_saliency_median").Double(Percentile(s_l[salient], 0.5)).EndObject();
+    json.Key("render_ms_median").Double(survey::Quantile(render_ms[salient], 0.5));
+    json.Key("saliency_ms_median").Double(survey::Quantile(saliency_ms[salient], 0.5));
+    json.Key("features_ms_median").Double(survey::Quantile(features_ms[salient], 0.5));
+    json.Key("local_saliency_median").Double(survey::Quantile(s_l[salient], 0.5)).EndObject();
   }
   json.EndArray();
 
@@ -182,16 +177,16 @@ int Main() {
     std::printf("  %.2f-%.2f m %22d %6d (%3.0f%%)   %5.2f / %5.2f / %5.2f          %5.2f / %5.2f / %5.2f       %6.2f"
                 "      | %d of %d\n",
                 edges[e], edges[e + 1], bin.pairs, bin.registered, 100.0 * bin.registered / std::max(bin.pairs, 1),
-                Percentile(bin.bearing, 0.5), Percentile(bin.bearing, 0.9), Percentile(bin.bearing, 1.0),
-                Percentile(bin.rotation, 0.5), Percentile(bin.rotation, 0.9), Percentile(bin.rotation, 1.0),
-                Percentile(bin.ms, 0.5), bin.non_salient_registered, bin.non_salient_pairs);
+                survey::Quantile(bin.bearing, 0.5), survey::Quantile(bin.bearing, 0.9), survey::Quantile(bin.bearing, 1.0),
+                survey::Quantile(bin.rotation, 0.5), survey::Quantile(bin.rotation, 0.9), survey::Quantile(bin.rotation, 1.0),
+                survey::Quantile(bin.ms, 0.5), bin.non_salient_registered, bin.non_salient_pairs);
     json.BeginObject().Key("distance_min_m").Double(edges[e]).Key("distance_max_m").Double(edges[e + 1]);
     json.Key("salient_pairs").Int(bin.pairs).Key("registered").Int(bin.registered);
-    json.Key("bearing_error_deg_median").Double(Percentile(bin.bearing, 0.5));
-    json.Key("bearing_error_deg_p90").Double(Percentile(bin.bearing, 0.9));
-    json.Key("rotation_error_deg_median").Double(Percentile(bin.rotation, 0.5));
-    json.Key("rotation_error_deg_p90").Double(Percentile(bin.rotation, 0.9));
-    json.Key("register_ms_median").Double(Percentile(bin.ms, 0.5));
+    json.Key("bearing_error_deg_median").Double(survey::Quantile(bin.bearing, 0.5));
+    json.Key("bearing_error_deg_p90").Double(survey::Quantile(bin.bearing, 0.9));
+    json.Key("rotation_error_deg_median").Double(survey::Quantile(bin.rotation, 0.5));
+    json.Key("rotation_error_deg_p90").Double(survey::Quantile(bin.rotation, 0.9));
+    json.Key("register_ms_median").Double(survey::Quantile(bin.ms, 0.5));
     json.Key("blurred_pairs").Int(bin.non_salient_pairs).Key("blurred_registered").Int(bin.non_salient_registered);
     json.EndObject();
   }

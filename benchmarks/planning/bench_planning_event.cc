@@ -104,14 +104,12 @@ int Main() {
               events.size(), timed_out, to_best.size(), median_total, median_to_best, median_rate);
 
   std::sort(overruns.begin(), overruns.end());
-  auto quantile = [&overruns](double q) {
-    return overruns.empty() ? NAN : overruns[static_cast<size_t>(q * (overruns.size() - 1) + 0.5)];
-  };
   if (!overruns.empty()) {
     std::printf("overrun of the %.0f ms budget over the %zu events it ended (%d busy threads): "
                 "min %.1f ms, median %.1f, p90 %.1f, p99 %.1f, max %.1f; median iteration %.1f ms\n",
                 scenario->budget_ms, overruns.size(), FLAGS_busy_threads, 1e3 * overruns.front(),
-                1e3 * quantile(0.5), 1e3 * quantile(0.9), 1e3 * quantile(0.99),
+                1e3 * survey::Quantile(overruns, 0.5), 1e3 * survey::Quantile(overruns, 0.9),
+                1e3 * survey::Quantile(overruns, 0.99),
                 1e3 * overruns.back(), 1e3 * survey::Median(iteration_seconds));
   }
 

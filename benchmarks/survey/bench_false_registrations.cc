@@ -15,7 +15,6 @@
 #include <glog/logging.h>
 
 #include <cstdio>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -47,6 +46,7 @@ struct Row {
   double rate = 0.0;
   bool screened = false;
   SurveySummary median;
+  int broken = 0;  // runs SLAM could not finish
 };
 
 int Main() {
@@ -61,7 +61,6 @@ int Main() {
   if (seeds->empty()) return Fail(1, InvalidArgumentError("--seeds is empty"));
 
   std::vector<Row> rows;
-  std::vector<int> broken(2 * rates->size(), 0);  // per row: runs SLAM could not finish
   for (double rate : *rates) {
     for (int screened = 0; screened <= 1; ++screened) {
       survey::Scenario variant = *scenario;
@@ -69,6 +68,7 @@ int Main() {
       variant.screen_registrations = screened;
       if (const Status valid = variant.Validate(); !valid.ok()) return Fail(1, valid);
       std::vector<SurveySummary> summaries;
+      int broken = 0;
       for (unsigned seed : *seeds) {
         auto simulator = survey::SurveySimulator::Create(variant, *strategy, seed);
         if (!simulator.ok()) return Fail(1, simulator.status());
@@ -76,7 +76,7 @@ int Main() {
         if (!result.ok()) {  // the map broke so badly that SLAM could not go on
           std::fprintf(stderr, "  rate %.2f, screening %s, seed %u: broken: %s\n", rate,
                        screened ? "on" : "off", seed, result.status().ToString().c_str());
-          ++broken[rows.size()];
+          ++broken;
           continue;
         }
         summaries.push_back(result->Summarize());
@@ -85,9 +85,7 @@ int Main() {
                      rate, screened ? "on" : "off", seed, s.final_rmse_m, s.loop_closures,
                      s.false_loop_closures, s.rejected_registrations);
       }
-      Row row{rate, screened == 1, survey::MedianSummary(summaries)};
-      if (summaries.empty()) row.median.final_rmse_m = std::numeric_limits<double>::quiet_NaN();
-      rows.push_back(row);
+      rows.push_back({rate, screened == 1, survey::MedianSummary(summaries), broken});  // NaN medians if none finished
     }
   }
 
@@ -99,7 +97,7 @@ int Main() {
     const Row& row = rows[r];
     std::printf("%6.2f %10s %12.3f %9d %7d %8d %5d/%zu\n", row.rate, row.screened ? "on" : "off",
                 row.median.final_rmse_m, row.median.loop_closures, row.median.false_loop_closures,
-                row.median.rejected_registrations, broken[r], seeds->size());
+                row.median.rejected_registrations, row.broken, seeds->size());
   }
   std::printf("(broken: runs SLAM could not finish, its map singular; the medians are over the "
               "runs that finished)\n");
@@ -109,7 +107,7 @@ int Main() {
         .Key("rows").BeginArray();
     for (const Row& row : rows) {
       json.BeginObject().Key("rate").Double(row.rate).Key("screening").Bool(row.screened)
-          .Key("broken_runs").Int(broken[&row - rows.data()]).Key("median");
+          .Key("broken_runs").Int(row.broken).Key("median");
       json.BeginObject();
       survey::WriteSummaryFields(row.median, &json);
       json.EndObject().EndObject();

@@ -75,19 +75,21 @@ bool TerminationCondition::ShouldStop(int iterations_done) const {
   return !Reason(iterations_done).empty();
 }
 
-bool TerminationCondition::Interrupted() const {
+bool TerminationCondition::Stopped() const {
   for (const std::atomic<bool>* flag : stop_flags_) {
     if (flag->load(std::memory_order_relaxed)) return true;
   }
-  return time_budget_ && Clock::now() - start_ >= *time_budget_;
+  return false;
 }
 
+bool TerminationCondition::OutOfTime() const { return time_budget_ && Clock::now() - start_ >= *time_budget_; }
+
+bool TerminationCondition::Interrupted() const { return Stopped() || OutOfTime(); }
+
 std::string TerminationCondition::Reason(int iterations_done) const {
-  for (const std::atomic<bool>* flag : stop_flags_) {
-    if (flag->load(std::memory_order_relaxed)) return "external stop";
-  }
+  if (Stopped()) return "external stop";
   if (max_iterations_ && iterations_done >= *max_iterations_) return "iterations";
-  if (time_budget_ && Clock::now() - start_ >= *time_budget_) return "time budget";
+  if (OutOfTime()) return "time budget";
   return "";
 }
 

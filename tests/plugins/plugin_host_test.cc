@@ -39,6 +39,7 @@ struct Behavior {
   int throw_on_snapshot = 0;      // OnSnapshot of this revision throws std::runtime_error
   int throw_int_on_snapshot = 0;  // ... throws an int
   int error_on_snapshot = 0;      // ... returns NumericalFailure
+  int throw_from_call = 0;        // the N-th OnSnapshot call and every later one throw std::out_of_range
   std::vector<std::string> keys;  // config keys Initialize reads
 };
 
@@ -72,6 +73,9 @@ class RecordingPlugin : public Plugin {
     }
     if (revision == behavior_.throw_int_on_snapshot) throw 42;
     if (revision == behavior_.error_on_snapshot) return NumericalFailureError("singular");
+    if (behavior_.throw_from_call > 0 && ++snapshot_calls_ >= behavior_.throw_from_call) {
+      throw std::out_of_range("index 7 out of range");
+    }
     return Status::Ok();
   }
   Status Stop() override {
@@ -90,6 +94,7 @@ class RecordingPlugin : public Plugin {
   Behavior behavior_;
   std::vector<std::string> config_values_;
   std::shared_ptr<const InformationSnapshot> last_snapshot_;
+  int snapshot_calls_ = 0;
 };
 
 class OtherPlugin : public RecordingPlugin {
@@ -181,28 +186,14 @@ TEST_F(PluginHostTest, ThrowingPluginIsDisabledWhileAnotherKeepsReceiving) {
   EXPECT_EQ(std::count(log.begin(), log.end(), "steady.Stop"), 1);
 }
 
-// Throws from its second snapshot on, like a plugin with a bug that the data trigger.
-class BrittlePlugin : public Plugin {
- public:
-  std::string name() const override { return "brittle"; }
-  Status Initialize(const PluginConfig&) override { return Status::Ok(); }
-  Status Start() override { return Status::Ok(); }
-  Status OnSnapshot(std::shared_ptr<const InformationSnapshot>) override {
-    if (++snapshots_ >= 2) throw std::out_of_range("index 7 out of range");
-    return Status::Ok();
-  }
-  Status Stop() override { return Status::Ok(); }
-
- private:
-  int snapshots_ = 0;
-};
-
 // The robot's loop: optimize, snapshot, dispatch. A plugin that throws is disabled with its
 // reason while the backend goes on optimizing a growing graph and the other plugins keep
 // receiving its snapshots.
 TEST_F(PluginHostTest, AThrowingPluginLeavesTheBackendOptimizing) {
   PluginHost host;
-  ASSERT_TRUE(host.Add(std::make_unique<BrittlePlugin>(), PluginConfig()).ok());
+  Behavior brittle;  // throws from its second snapshot on, like a bug the data trigger
+  brittle.throw_from_call = 2;
+  ASSERT_TRUE(host.Add(Make("brittle", brittle), PluginConfig()).ok());
   ASSERT_TRUE(host.Add(Make("steady"), PluginConfig()).ok());
   ASSERT_TRUE(host.StartAll().ok());
   PoseGraph graph;

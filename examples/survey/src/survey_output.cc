@@ -17,6 +17,14 @@ double Median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+double Quantile(std::vector<double> values, double q) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+               values.end());
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  return values[static_cast<size_t>(std::clamp(q, 0.0, 1.0) * (values.size() - 1) + 0.5)];
+}
+
 void WriteSummaryFields(const SurveySummary& summary, JsonWriter* json) {
   json->Key("path_length_m").Double(summary.path_length_m);
   json->Key("exploration_mean_uncertainty_fraction").Double(summary.exploration_mean_uncertainty_fraction);

@@ -46,6 +46,8 @@ class TerminationCondition {
   std::optional<Clock::duration> time_budget() const { return time_budget_; }
 
  private:
+  bool Stopped() const;    // a stop flag is set
+  bool OutOfTime() const;  // the time budget has run out
   std::optional<int> max_iterations_;
   std::optional<Clock::duration> time_budget_;
   std::vector<const std::atomic<bool>*> stop_flags_;

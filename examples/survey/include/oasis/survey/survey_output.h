@@ -15,6 +15,9 @@ void WriteSummaryFields(const SurveySummary& summary, JsonWriter* json);
 void WriteImageryField(const SurveyResult& result, JsonWriter* json);
 // The median of the finite values (the mean of the middle two for an even count); NaN if none.
 double Median(std::vector<double> values);
+// The q-quantile (q ∈ [0, 1]) of the finite values by nearest rank, element round(q·(n − 1)) of
+// the sorted values (q = 1: the largest); NaN for none.
+double Quantile(std::vector<double> values, double q);
 // The median over runs of every summary key (oasis_compare).
 SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries);
 // Median |predicted − actual| / actual of U and of length over the resolved planning events
