@@ -20,6 +20,9 @@ if(TARGET oasis::survey)
     DEPS oasis::survey oasis::examples_common gflags glog::glog)
 endif()
 if(TARGET oasis::rendered_survey)
+  oasis_add_program(bench_predictions
+    SOURCES survey/bench_predictions.cc
+    DEPS oasis::rendered_survey oasis::survey oasis::examples_common gflags glog::glog)
   oasis_add_program(bench_imagery
     SOURCES imagery/bench_imagery.cc
     DEPS oasis::rendered_survey oasis::examples_common gflags glog::glog)

@@ -69,15 +69,18 @@ int main(int argc, char** argv) {
               summary.final_uncertainty_fraction, summary.loop_closures, summary.revisits,
               result->planning_events.size(), result->wall_seconds);
   if (errors.events > 0) {
-    std::printf("prediction vs outcome over %d events: median relative error U %.3f, length %.3f\n",
-                errors.events, errors.median_uncertainty_relative_error, errors.median_length_relative_error);
+    std::printf("prediction vs outcome over %d events: median relative error U %.3f (bias %+.3f), length %.3f; "
+                "%.1f registrations expected, %d made\n",
+                errors.events, errors.median_uncertainty_relative_error, errors.median_uncertainty_bias,
+                errors.median_length_relative_error, errors.expected_registrations, errors.actual_registrations);
   }
   if (!FLAGS_out.empty()) {
     oasis::Status written = WriteSurveyFiles(*result, FLAGS_out);
     if (written.ok()) written = WriteSurveyPictures(*result, (*simulator)->world(), *(*simulator)->final_saliency(), FLAGS_out);
     if (!written.ok()) return Fail(2, written);
     std::printf("wrote %s/{summary.json,trajectory.csv,uncertainty.csv,trajectory_top.png,trajectory_time.png,"
-                "uncertainty.png,saliency.png}\n", FLAGS_out.c_str());
+                "uncertainty.png,saliency.png%s}\n", FLAGS_out.c_str(),
+                result->link_reliability.empty() ? "" : ",link_reliability.png");
   }
   return 0;
 }

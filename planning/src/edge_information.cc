@@ -121,18 +121,16 @@ std::vector<Pose3> InterpolatePoses(const Pose3& tail, const Pose3& head, double
   return poses;
 }
 
-StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3& head,
-                                                 double spacing, const PlanningProblem& problem,
-                                                 const LinkProposer& proposer) {
-  const double length = (head.translation - tail.translation).norm();
-  if (!(spacing > 0.0) || !(length > 1e-9)) {
-    std::ostringstream message;
-    message << "edge needs distinct end poses and a positive spacing (length " << length
-            << ", spacing " << spacing << ")";
-    return InvalidArgumentError(message.str());
-  }
+namespace {
+
+// The edge from `tail` through `poses` (x_1 … x_m) with the registrations links[k − 1] at x_k,
+// each weighted by its probability.
+StatusOr<EdgeInformation> AssembleEdge(const Pose3& tail, std::vector<Pose3> poses, double length,
+                                       const std::vector<std::vector<ProposedLink>>& links,
+                                       const PlanningProblem& problem) {
   EdgeInformation edge;
-  edge.poses = InterpolatePoses(tail, head, spacing);
+  edge.tail = tail;
+  edge.poses = std::move(poses);
   edge.length = length;
   BlockAccumulator blocks;
   for (int k = 1; k <= edge.num_poses(); ++k) {
@@ -169,8 +167,7 @@ StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3&
       OASIS_ASSIGN_OR_RETURN(FactorInformation information, InformationOf(attitude, {&pose}, 1.0));
       measurements.push_back(std::move(information));
     }
-    OASIS_ASSIGN_OR_RETURN(const std::vector<ProposedLink> links, proposer.Propose(pose));
-    for (const ProposedLink& link : links) {
+    for (const ProposedLink& link : links[k - 1]) {
       const Pose3& target = problem.snapshot->mean(link.target_index);
       OASIS_ASSIGN_OR_RETURN(const CameraRegistrationMeasurement measurement,
                              CameraRegistrationFactor::Predict(target, pose, problem.T_v_c));
@@ -192,6 +189,44 @@ StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3&
   }
   edge.blocks = blocks.Blocks();
   return edge;
+}
+
+}  // namespace
+
+StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3& head,
+                                                 double spacing, const PlanningProblem& problem,
+                                                 const LinkProposer& proposer) {
+  const double length = (head.translation - tail.translation).norm();
+  if (!(spacing > 0.0) || !(length > 1e-9)) {
+    std::ostringstream message;
+    message << "edge needs distinct end poses and a positive spacing (length " << length
+            << ", spacing " << spacing << ")";
+    return InvalidArgumentError(message.str());
+  }
+  std::vector<Pose3> poses = InterpolatePoses(tail, head, spacing);
+  std::vector<std::vector<ProposedLink>> links(poses.size());
+  for (size_t k = 0; k < poses.size(); ++k) {
+    OASIS_ASSIGN_OR_RETURN(links[k], proposer.Propose(poses[k]));
+  }
+  return AssembleEdge(tail, std::move(poses), length, links, problem);
+}
+
+StatusOr<EdgeInformation> EdgeWithOutcomes(const EdgeInformation& edge,
+                                           const std::vector<bool>& succeeded,
+                                           const PlanningProblem& problem) {
+  if (succeeded.size() != edge.links.size()) {
+    return InvalidArgumentError("EdgeWithOutcomes: " + std::to_string(succeeded.size()) +
+                                " outcomes for an edge with " + std::to_string(edge.links.size()) +
+                                " links");
+  }
+  std::vector<std::vector<ProposedLink>> links(edge.poses.size());
+  for (size_t j = 0; j < edge.links.size(); ++j) {
+    if (!succeeded[j]) continue;
+    ProposedLink link = edge.links[j].link;
+    link.probability = 1.0;
+    links[edge.links[j].edge_pose - 1].push_back(link);
+  }
+  return AssembleEdge(edge.tail, edge.poses, edge.length, links, problem);
 }
 
 }  // namespace oasis

@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "isotonic_fit.h"
+
 namespace oasis {
 namespace {
 
@@ -112,33 +114,8 @@ double Expectation(int n, const Knot& knot, const Value& value, double mean, dou
   return std::clamp(sum, lowest, highest);
 }
 
-// Weighted least-squares nondecreasing fit (pool adjacent violators) of v[0], v[s], …, v[(n−1)s]
-// with weights w (same layout), in place. A nondecreasing input is left exactly as it is.
-struct Block {
-  double mean;
-  double weight;
-  int count;
-};
-
-void FitNondecreasing(double* v, const double* w, int n, int stride, std::vector<Block>* blocks) {
-  blocks->clear();
-  for (int i = 0; i < n; ++i) {
-    blocks->push_back({v[i * stride], w[i * stride], 1});
-    while (blocks->size() > 1 && (*blocks)[blocks->size() - 2].mean > blocks->back().mean) {
-      const Block last = blocks->back();
-      blocks->pop_back();
-      Block& merged = blocks->back();
-      const double weight = merged.weight + last.weight;
-      merged.mean += (last.mean - merged.mean) * (last.weight / weight);
-      merged.weight = weight;
-      merged.count += last.count;
-    }
-  }
-  int i = 0;
-  for (const Block& block : *blocks) {
-    for (int c = 0; c < block.count; ++c, ++i) v[i * stride] = block.mean;
-  }
-}
+using planning_internal::FitNondecreasing;
+using Block = planning_internal::PooledBlock;
 
 // Row-wise (along j, every i) or column-wise (along i, every j) fits of a column-major n × n x.
 void FitRows(const Eigen::MatrixXd& weights, Eigen::MatrixXd* x, std::vector<Block>* blocks) {
@@ -213,10 +190,8 @@ StatusOr<double> CensoredNormalExpectation(const std::vector<double>& knots,
 }
 
 double DefaultLinkPrior(double target_saliency, double virtual_saliency) {
-  const double a = std::clamp(target_saliency, 0.0, 1.0);
-  const double b = std::clamp(virtual_saliency, 0.0, 1.0);
-  const double x = std::sqrt(a * b);
-  return 0.05 + 0.9 * x * x * (3.0 - 2.0 * x);
+  const double weaker = std::clamp(std::min(target_saliency, virtual_saliency), 0.0, 1.0);
+  return 0.9 * weaker * weaker;
 }
 
 StatusOr<Eigen::MatrixXd> SampleLinkPrior(int bins,

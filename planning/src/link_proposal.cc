@@ -7,6 +7,7 @@
 
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/factor_information.h"
+#include "oasis/planning/link_calibration.h"
 #include "oasis/planning/link_model.h"
 #include "oasis/planning/saliency_gp.h"
 
@@ -67,9 +68,12 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
   for (int target : keyframes_->WithinRadius(virtual_pose.translation, problem_->footprint_radius)) {
     if (snapshot.metadata(target).time > latest_target_time_) continue;  // too recent (NaN passes)
     const double target_saliency = TargetSaliency(snapshot, target);
-    OASIS_ASSIGN_OR_RETURN(const double probability,
+    OASIS_ASSIGN_OR_RETURN(double probability,
                            problem_->link_model->LinkProbability(target_saliency, predicted.mean,
                                                                  predicted.variance));
+    if (problem_->link_calibration != nullptr) {
+      probability = problem_->link_calibration->Calibrate(probability);
+    }
     if (probability < min_probability_ || probability == 0.0) continue;
     const Pose3& target_pose = snapshot.mean(target);
     auto measurement = CameraRegistrationFactor::Predict(target_pose, virtual_pose, problem_->T_v_c);

@@ -36,6 +36,9 @@ Status RrgPlannerOptions::Validate() const {
   if (!(min_link_probability >= 0.0 && min_link_probability <= 1.0)) {
     return invalid("min_link_probability", min_link_probability, "in [0, 1]");
   }
+  if (expected_uncertainty_samples < 0 || expected_uncertainty_samples > 1000000) {
+    return invalid("expected_uncertainty_samples", expected_uncertainty_samples, "in [0, 1e6]");
+  }
   return Status::Ok();
 }
 
@@ -323,17 +326,40 @@ void RrgPlanner::UpdateBest(int index) {
   stats_.seconds_to_best = ElapsedSeconds();
 }
 
-PlanResult RrgPlanner::MakeResult(PlannerStatus status) const {
+StatusOr<double> RrgPlanner::ExpectedUncertainty(int index) const {
+  if (options_.expected_uncertainty_samples == 0) return candidates_[index].uncertainty;
+  std::vector<const EdgeInformation*> path;
+  for (int e : candidates_.EdgesOf(index)) path.push_back(&roadmap_.edge(e).information);
+  ExpectedUncertaintyOptions expectation;
+  expectation.max_samples = options_.expected_uncertainty_samples;
+  expectation.seed = options_.seed;
+  const PathEvaluator& evaluator =
+      reduced_ != nullptr ? static_cast<const PathEvaluator&>(*reduced_) : *reference_;
+  OASIS_ASSIGN_OR_RETURN(const ExpectedUncertaintyResult expected,
+                         ExpectedPathUncertainty(evaluator, path, *problem_, expectation));
+  return expected.expected;
+}
+
+StatusOr<PlanResult> RrgPlanner::MakeResult(PlannerStatus status) const {
   PlanResult result;
   result.status = status;
   const Candidate& explore = candidates_[explore_candidate_];
-  result.explore_uncertainty = explore.uncertainty;
-  result.explore_cost = explore.cost;
-  // Step 2: revisit only if it beats exploring.
+  OASIS_ASSIGN_OR_RETURN(result.explore_uncertainty, ExpectedUncertainty(explore_candidate_));
+  result.explore_cost = Cost(result.explore_uncertainty, explore.revisit_distance);
+  // Step 2: revisit only if it beats exploring, both scored by their expected U.
   int selected = explore_candidate_;
-  if (best_candidate_ >= 0 && candidates_[best_candidate_].cost < explore.cost) {
-    selected = best_candidate_;
-    result.action = PlanAction::kRevisit;
+  double selected_uncertainty = result.explore_uncertainty;
+  double selected_cost = result.explore_cost;
+  if (best_candidate_ >= 0) {
+    OASIS_ASSIGN_OR_RETURN(const double revisit_uncertainty, ExpectedUncertainty(best_candidate_));
+    const double revisit_cost =
+        Cost(revisit_uncertainty, candidates_[best_candidate_].revisit_distance);
+    if (revisit_cost < result.explore_cost) {
+      selected = best_candidate_;
+      selected_uncertainty = revisit_uncertainty;
+      selected_cost = revisit_cost;
+      result.action = PlanAction::kRevisit;
+    }
   }
   const Candidate& chosen = candidates_[selected];
   const std::vector<int> edges = candidates_.EdgesOf(selected);
@@ -350,13 +376,14 @@ PlanResult RrgPlanner::MakeResult(PlannerStatus status) const {
     }
     result.expected_registrations += information.expected_registrations();
   }
-  result.predicted_uncertainty = chosen.uncertainty;
-  result.predicted_cost = chosen.cost;
+  result.predicted_uncertainty = selected_uncertainty;
+  result.weighted_uncertainty = chosen.uncertainty;
+  result.predicted_cost = selected_cost;
   result.predicted_length = chosen.path_length;
   result.revisit_distance = chosen.revisit_distance;
   result.stats = stats_;
   result.stats.action = result.action;
-  result.stats.predicted_uncertainty = chosen.uncertainty;
+  result.stats.predicted_uncertainty = selected_uncertainty;
   result.stats.predicted_length = chosen.path_length;
   if (selected == explore_candidate_) result.stats.seconds_to_best = 0.0;
   return result;
@@ -393,12 +420,16 @@ StatusOr<PlanResult> RrgPlanner::Solve(const TerminationCondition& condition) {
   stats_.iterations += iterations;
   stats_.vertices = roadmap_.num_vertices();
   stats_.edges = roadmap_.num_edges();
-  stats_.total_seconds = ElapsedSeconds();
-  seconds_before_solve_ = stats_.total_seconds;
   const PlannerStatus status = reason == "iterations"    ? PlannerStatus::kIterationsDone
                                : reason == "time budget" ? PlannerStatus::kTimeout
                                                          : PlannerStatus::kStopped;
-  return MakeResult(status);
+  stats_.total_seconds = ElapsedSeconds();
+  StatusOr<PlanResult> result = MakeResult(status);
+  if (!result.ok()) return failed(result.status());
+  // The selection's expected uncertainties count as the event's time.
+  stats_.total_seconds = result->stats.total_seconds = ElapsedSeconds();
+  seconds_before_solve_ = stats_.total_seconds;
+  return result;
 }
 
 }  // namespace oasis

@@ -73,12 +73,18 @@ struct Evaluation {
 // The profiled log marginal likelihood max_σ0 log p(y | l, σ0, r σ0) over the bounds.
 class ProfiledLikelihood {
  public:
+  // l is searched in [fit.min_length_scale, max_length_scale].
   ProfiledLikelihood(const std::vector<Eigen::Vector3d>& points, Eigen::VectorXd residual,
-                     KernelForm kernel_form, const SaliencyGpFitOptions& fit)
-      : points_(points), residual_(std::move(residual)), kernel_form_(kernel_form), fit_(fit) {
+                     KernelForm kernel_form, const SaliencyGpFitOptions& fit,
+                     double max_length_scale)
+      : points_(points),
+        residual_(std::move(residual)),
+        kernel_form_(kernel_form),
+        fit_(fit),
+        max_length_scale_(max_length_scale) {
     lower_ = {std::log(fit.min_length_scale),
               std::log(fit.min_noise_variance / fit.max_signal_variance)};
-    upper_ = {std::log(fit.max_length_scale),
+    upper_ = {std::log(max_length_scale),
               std::log(fit.max_noise_variance / fit.min_signal_variance)};
   }
 
@@ -94,7 +100,7 @@ class ProfiledLikelihood {
   // The profiled maximum at θ (inside the box: Clamp it first).
   StatusOr<Evaluation> Evaluate(const Theta& theta) {
     const double length_scale =
-        std::min(std::max(std::exp(theta[0]), fit_.min_length_scale), fit_.max_length_scale);
+        std::min(std::max(std::exp(theta[0]), fit_.min_length_scale), max_length_scale_);
     return Evaluate(length_scale, std::exp(theta[1]), /*signal_variance=*/0.0);
   }
 
@@ -138,6 +144,7 @@ class ProfiledLikelihood {
   const Eigen::VectorXd residual_;
   const KernelForm kernel_form_;
   const SaliencyGpFitOptions& fit_;
+  const double max_length_scale_;
   Theta lower_, upper_;
   int num_evaluations_ = 0;
 };
@@ -161,7 +168,17 @@ StatusOr<SaliencyGpOptions> FitSaliencyGpHyperparameters(
   Eigen::VectorXd residual(n);
   for (int i = 0; i < n; ++i) residual[i] = saliency[i] - prior_mean;
 
-  ProfiledLikelihood objective(points, std::move(residual), start.kernel_form, fit);
+  double max_length_scale = fit.max_length_scale;
+  if (fit.cap_length_scale_by_cross_track_span) {
+    double low = points[0].y(), high = points[0].y();
+    for (const Eigen::Vector3d& u : points) {
+      low = std::min(low, u.y());
+      high = std::max(high, u.y());
+    }
+    max_length_scale = std::clamp(2.0 + (high - low), fit.min_length_scale, fit.max_length_scale);
+  }
+  ProfiledLikelihood objective(points, std::move(residual), start.kernel_form, fit,
+                               max_length_scale);
   OASIS_ASSIGN_OR_RETURN(
       const Evaluation start_evaluation,
       objective.Evaluate(start.length_scale, start.noise_variance / start.signal_variance,

@@ -4,6 +4,8 @@
 #include <limits>
 #include <sstream>
 
+#include <glog/logging.h>
+
 #include "oasis/planning/camera_mount.h"
 #include "oasis/planning/saliency_gp_fit.h"
 
@@ -136,6 +138,9 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   settings_ = std::move(settings);
   fitted_gp_options_ = settings_.gp;
   snapshots_seen_ = 0;
+  link_model_ = std::make_shared<LinkModel>();
+  link_calibration_ = std::make_shared<LinkCalibration>();
+  link_reliability_ = ProbabilityBins();
   return Status::Ok();
 }
 
@@ -153,9 +158,16 @@ Status ActiveSlamPlugin::OnSnapshot(std::shared_ptr<const InformationSnapshot> s
   }
   // Hyperparameters are refitted on every fit_gp_every-th snapshot (from the configured start)
   // and kept in between; the GP is retrained on every snapshot.
+  // A failed fit keeps the hyperparameters it had (and says so): the GP still trains.
   if (settings_.fit_gp && positions.size() >= 2 && snapshots_seen_ % settings_.fit_gp_every == 0) {
-    OASIS_ASSIGN_OR_RETURN(fitted_gp_options_, FitSaliencyGpHyperparameters(settings_.gp, positions, saliency,
-                                                                             SaliencyGpFitOptions{}));
+    StatusOr<SaliencyGpOptions> fitted =
+        FitSaliencyGpHyperparameters(settings_.gp, positions, saliency, SaliencyGpFitOptions{});
+    if (fitted.ok()) {
+      fitted_gp_options_ = *std::move(fitted);
+    } else {
+      LOG(WARNING) << "active_slam: snapshot " << snapshot->revision()
+                   << ": the saliency GP keeps its hyperparameters: " << fitted.status().ToString();
+    }
   }
   ++snapshots_seen_;
   OASIS_ASSIGN_OR_RETURN(SaliencyGp gp, SaliencyGp::Create(fitted_gp_options_));
@@ -167,7 +179,28 @@ Status ActiveSlamPlugin::OnSnapshot(std::shared_ptr<const InformationSnapshot> s
 
 Status ActiveSlamPlugin::RecordRegistrationAttempt(double target_saliency,
                                                    double virtual_saliency, bool success) {
-  return link_model_->RecordAttempt(target_saliency, virtual_saliency, success);
+  RegistrationAttempt attempt;
+  attempt.target_saliency = target_saliency;
+  attempt.virtual_saliency = virtual_saliency;
+  attempt.success = success;
+  return RecordRegistrationAttempt(attempt);
+}
+
+Status ActiveSlamPlugin::RecordRegistrationAttempt(const RegistrationAttempt& attempt) {
+  // The prediction first, from the models as they stand before this outcome.
+  double predicted = std::nan("");
+  if (saliency_ != nullptr && attempt.position.allFinite() && attempt.target_saliency >= 0.0 &&
+      attempt.target_saliency <= 1.0) {
+    OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction at, saliency_->Predict(attempt.position));
+    OASIS_ASSIGN_OR_RETURN(predicted, link_model_->LinkProbability(attempt.target_saliency,
+                                                                   at.mean, at.variance));
+  }
+  OASIS_RETURN_IF_ERROR(
+      link_model_->RecordAttempt(attempt.target_saliency, attempt.virtual_saliency, attempt.success));
+  if (std::isnan(predicted)) return Status::Ok();
+  OASIS_RETURN_IF_ERROR(
+      link_reliability_.Add(link_calibration_->Calibrate(predicted), attempt.success));
+  return link_calibration_->Record(predicted, attempt.success);
 }
 
 SurveyRegion ActiveSlamPlugin::RegionFor(const Pose3& current) const {
@@ -215,6 +248,7 @@ StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(NodeId current_node,
   problem.region = RegionFor(snapshot_->mean(current));
   problem.saliency = saliency_;
   problem.link_model = link_model_;
+  problem.link_calibration = link_calibration_;
   problem.T_v_c = settings_.T_v_c;
   problem.footprint_radius = settings_.footprint;
   problem.min_link_age = settings_.min_link_age;

@@ -135,23 +135,22 @@ double WeightedSquaredError(const LinkModel& model, const Eigen::MatrixXd& x) {
 }
 
 TEST(LinkModelTest, DefaultPriorHasTheDocumentedShape) {
-  EXPECT_DOUBLE_EQ(DefaultLinkPrior(0.0, 0.7), 0.05);
-  EXPECT_DOUBLE_EQ(DefaultLinkPrior(0.3, 0.0), 0.05);
-  EXPECT_DOUBLE_EQ(DefaultLinkPrior(0.5, 0.5), 0.5);
-  EXPECT_DOUBLE_EQ(DefaultLinkPrior(1.0, 1.0), 0.95);
+  EXPECT_DOUBLE_EQ(DefaultLinkPrior(0.0, 0.7), 0.0);
+  EXPECT_DOUBLE_EQ(DefaultLinkPrior(0.3, 0.0), 0.0);
+  EXPECT_NEAR(DefaultLinkPrior(0.85, 0.15), 0.02025, 1e-15);  // textureless pairs get little
+  EXPECT_DOUBLE_EQ(DefaultLinkPrior(0.5, 0.5), 0.225);
+  EXPECT_DOUBLE_EQ(DefaultLinkPrior(1.0, 1.0), 0.9);
   EXPECT_DOUBLE_EQ(DefaultLinkPrior(-3.0, 2.0), DefaultLinkPrior(0.0, 1.0));
   for (int i = 0; i <= 100; ++i) {
     for (int j = 0; j <= 100; ++j) {
       const double p = DefaultLinkPrior(i / 100.0, j / 100.0);
-      EXPECT_GE(p, 0.05);
-      EXPECT_LE(p, 0.95 + 1e-15);
+      EXPECT_GE(p, 0.0);
+      EXPECT_LE(p, 0.9 + 1e-15);
+      EXPECT_EQ(p, DefaultLinkPrior(j / 100.0, i / 100.0));
       if (i > 0) { EXPECT_GE(p, DefaultLinkPrior((i - 1) / 100.0, j / 100.0)); }
       if (j > 0) { EXPECT_GE(p, DefaultLinkPrior(i / 100.0, (j - 1) / 100.0)); }
     }
   }
-  // Strictly increasing where both images have some texture.
-  EXPECT_LT(DefaultLinkPrior(0.4, 0.6), DefaultLinkPrior(0.5, 0.6));
-  EXPECT_LT(DefaultLinkPrior(0.6, 0.4), DefaultLinkPrior(0.6, 0.5));
 }
 
 TEST(LinkModelTest, PriorOnlyGivesThePriorTable) {
@@ -420,7 +419,9 @@ TEST(LinkModelTest, LearningDrivesTheTableTowardTheEmpiricalRates) {
   const double high = model.SuccessProbability(0.85, 0.85);
   const double low = model.SuccessProbability(0.15, 0.15);
   EXPECT_NEAR(high, 0.9, 0.01);
-  EXPECT_NEAR(low, 0.1, 0.01);
+  // The monotone projection pools (0.15, 0.15) with its less tried neighbours above it, whose
+  // prior (0.9 · 0.25² = 0.056) is below the data's 10 %.
+  EXPECT_NEAR(low, 0.1, 0.02);
   // Moved from the prior toward the data.
   EXPECT_LT(std::abs(high - 0.9), std::abs(prior(8, 8) - 0.9));
   EXPECT_LT(std::abs(low - 0.1), std::abs(prior(1, 1) - 0.1));
@@ -559,7 +560,7 @@ TEST(LinkModelTest, SingleBinModelIsAConstant) {
   EXPECT_DOUBLE_EQ(model->table()(0, 0), DefaultLinkPrior(0.5, 0.5));
   ASSERT_TRUE(model->RecordAttempt(0.3, 0.9, true).ok());
   const double g = model->table()(0, 0);
-  EXPECT_DOUBLE_EQ(g, (1.0 + 5.0 * 0.5) / 6.0);
+  EXPECT_DOUBLE_EQ(g, (1.0 + 5.0 * DefaultLinkPrior(0.5, 0.5)) / 6.0);
   EXPECT_EQ(model->SuccessProbability(0.0, 1.0), g);
   EXPECT_EQ(*model->LinkProbability(0.2, 0.4, 0.3), g);
   EXPECT_EQ(*model->LinkProbability(0.2, 0.4, 0.0), g);

@@ -462,7 +462,7 @@ TEST(SaliencyGp, WithoutTrainingPointsPredictsThePrior) {
   EXPECT_EQ(gp.LogMarginalLikelihood(), 0.0);
   StatusOr<SaliencyPrediction> prediction = gp.Predict({1.0, 2.0, 3.0});
   ASSERT_TRUE(prediction.ok());
-  EXPECT_EQ(prediction->mean, 0.35);  // kTrainingMean without data falls back to the constant
+  EXPECT_EQ(prediction->mean, 0.35);  // the constant (also kTrainingMean's without data)
   EXPECT_EQ(prediction->variance, options.signal_variance);
   std::vector<SaliencyPrediction> batch;
   ASSERT_TRUE(gp.PredictBatch({{0, 0, 0}, {5, 5, 5}}, &batch).ok());
@@ -474,6 +474,7 @@ TEST(SaliencyGp, FarFromDataRevertsToTheChosenPriorMean) {
   const std::vector<Eigen::Vector3d> training = {{0, 0, 0}, {0.5, 0, 0}, {1, 0, 0}};
   const std::vector<double> saliency = {0.2, 0.6, 0.7};
   SaliencyGpOptions options;
+  options.prior_mean = PriorMean::kTrainingMean;
   EXPECT_NEAR(TrainOrDie(options, training, saliency).Predict({500, 0, 0})->mean, 0.5, 1e-15);
   options.prior_mean = PriorMean::kConstant;
   options.constant_prior_mean = 0.1;
@@ -694,11 +695,13 @@ TEST(SaliencyGpFit, RecoversTheHyperparametersOfDataSampledFromTheGp) {
   std::vector<double> saliency(n);
   for (int i = 0; i < n; ++i) saliency[i] = std::clamp(0.5 + f[i], 0.0, 1.0);
 
-  SaliencyGpOptions start;  // the defaults, in the product form
+  SaliencyGpOptions start;  // the defaults, in the product form, around the data's own mean
   start.kernel_form = KernelForm::kProduct;
   start.survey_heading = truth.survey_heading;
+  start.prior_mean = PriorMean::kTrainingMean;
   SaliencyGpFitOptions fit;
   fit.max_length_scale = 12.0;  // twice the truth; keeps the test fast
+  fit.min_signal_variance = 1e-3;  // below the truth's 0.04 (the default floor is 0.1)
   SaliencyGpFitSummary summary;
   StatusOr<SaliencyGpOptions> fitted =
       FitSaliencyGpHyperparameters(start, positions, saliency, fit, &summary);
@@ -716,6 +719,42 @@ TEST(SaliencyGpFit, RecoversTheHyperparametersOfDataSampledFromTheGp) {
   std::printf("GP sample: %s; l = %.3g (6), sigma0 = %.3g (0.04), noise = %.3g (0.0025)\n",
               summary.ToString().c_str(), fitted->length_scale, fitted->signal_variance,
               fitted->noise_variance);
+}
+
+// One homogeneous salient trackline (the first of a survey) says nothing about the next one:
+// with the defaults (fixed prior mean 0, σ0 ≥ 0.1, l capped by the tracklines seen) the fitted GP
+// must not predict the next trackline salient with confidence, as the training mean, a σ0 of 1e-3
+// and a long l once did (μ 0.85, σ² 0.001 where the truth was 0.15).
+TEST(SaliencyGpFit, OneHomogeneousTracklineLeavesTheNextOneUncertain) {
+  SaliencyGpOptions options;
+  options.keyframe_spacing = 0.5;
+  options.trackline_spacing = 0.6;
+  const std::vector<Eigen::Vector3d> positions = Lawnmower(options, 1, 21);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.03);
+  std::vector<double> saliency;
+  for (size_t i = 0; i < positions.size(); ++i) saliency.push_back(std::clamp(0.85 + noise(rng), 0.0, 1.0));
+  StatusOr<SaliencyGpOptions> fitted =
+      FitSaliencyGpHyperparameters(options, positions, saliency, SaliencyGpFitOptions{});
+  ASSERT_TRUE(fitted.ok()) << fitted.status().ToString();
+  EXPECT_LE(fitted->length_scale, 2.0 + 1e-12);  // one trackline: span 0, cap 2
+  EXPECT_GE(fitted->signal_variance, 0.1);
+  const SaliencyGp gp = TrainOrDie(*fitted, positions, saliency);
+  const SurveyMetric metric(*fitted);
+  for (double along : {1.0, 5.0, 9.0}) {
+    const Eigen::Vector3d next_trackline =
+        metric.rotation_world_survey() * Eigen::Vector3d(along, options.trackline_spacing, -5.0);
+    StatusOr<SaliencyPrediction> prediction = gp.Predict(next_trackline);
+    ASSERT_TRUE(prediction.ok());
+    // Mostly the prior (0, σ0 ≥ 0.1): the next trackline is not predicted salient.
+    EXPECT_LT(prediction->mean, 0.3) << along;
+    EXPECT_GE(prediction->variance, 0.08) << along;
+  }
+  // On the trackline itself it has learned the saliency.
+  StatusOr<SaliencyPrediction> on_it = gp.Predict(positions[10]);
+  ASSERT_TRUE(on_it.ok());
+  EXPECT_NEAR(on_it->mean, 0.85, 0.05);
+  EXPECT_LT(on_it->variance, 0.03);
 }
 
 TEST(SaliencyGpFit, IsDeterministic) {

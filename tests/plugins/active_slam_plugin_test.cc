@@ -59,6 +59,51 @@ TEST(ActiveSlamPluginTest, PlansThroughTheHostOnTheLatestSnapshot) {
   ASSERT_TRUE(host.StopAll().ok());
 }
 
+// An attempt with the new keyframe's position is scored as a prediction before it is learned:
+// the P_L the planner would have used there (GP from the latest snapshot, link model and
+// calibration before the outcome) goes into the reliability diagram, the raw P_L into the
+// calibration. Without a position (or before a snapshot) only the link model learns.
+TEST(ActiveSlamPluginTest, ScoresEachAttemptAsAPredictionBeforeLearningIt) {
+  auto fixture = testing::MakeSurveyFixture();
+  ActiveSlamPlugin plugin;
+  ASSERT_TRUE(plugin.Initialize(SmallEventConfig()).ok());
+  ActiveSlamPlugin::RegistrationAttempt attempt;
+  attempt.target_saliency = 0.9;
+  attempt.virtual_saliency = 0.9;
+  attempt.position = fixture->keyframes[2].translation;
+  attempt.success = true;
+  ASSERT_TRUE(plugin.RecordRegistrationAttempt(attempt).ok());  // no snapshot yet
+  EXPECT_EQ(plugin.link_reliability().predictions(), 0);
+  EXPECT_EQ(plugin.link_model().num_attempts(), 1);
+
+  ASSERT_TRUE(plugin.OnSnapshot(fixture->problem.snapshot).ok());
+  const SaliencyPrediction at = *plugin.saliency()->Predict(attempt.position);
+  const double predicted = *plugin.link_model().LinkProbability(0.9, at.mean, at.variance);
+  ASSERT_TRUE(plugin.RecordRegistrationAttempt(attempt).ok());
+  ASSERT_EQ(plugin.link_reliability().predictions(), 1);
+  EXPECT_NEAR(plugin.link_reliability().predicted_sum(), predicted, 1e-12);  // identity so far
+  EXPECT_EQ(plugin.link_reliability().successes(), 1);
+  EXPECT_EQ(plugin.link_calibration().outcomes().predictions(), 1);
+  EXPECT_EQ(plugin.link_model().num_attempts(), 2);
+
+  // Failures at the same place: the link model learns them, and the calibration pulls what is
+  // still predicted there further down.
+  attempt.success = false;
+  for (int k = 0; k < 30; ++k) ASSERT_TRUE(plugin.RecordRegistrationAttempt(attempt).ok());
+  const double raw_now = *plugin.link_model().LinkProbability(0.9, at.mean, at.variance);
+  EXPECT_LT(raw_now, predicted);
+  EXPECT_LT(plugin.link_calibration().Calibrate(raw_now), raw_now);
+  EXPECT_EQ(plugin.link_reliability().predictions(), 31);
+  EXPECT_EQ(plugin.link_reliability().successes(), 1);
+
+  attempt.target_saliency = 1.5;  // refused by name, nothing recorded
+  const Status refused = plugin.RecordRegistrationAttempt(attempt);
+  EXPECT_NE(refused.message().find("target_saliency must be in [0, 1], got 1.5"), std::string::npos)
+      << refused.message();
+  EXPECT_EQ(plugin.link_reliability().predictions(), 31);
+  EXPECT_EQ(plugin.link_model().num_attempts(), 32);
+}
+
 TEST(ActiveSlamPluginTest, BadConfigNamesTheKey) {
   ActiveSlamPlugin plugin;
   auto config = PluginConfig::Parse("alpha = 3\n");

@@ -1,5 +1,8 @@
 #include "testing/survey_fixture.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "oasis/factors/attitude_factor.h"
@@ -105,9 +108,7 @@ std::unique_ptr<SurveyFixture> MakeSurveyFixture(const SurveyFixtureOptions& opt
   EXPECT_TRUE(gp.ok());
   EXPECT_TRUE(gp->Train(positions, fixture->saliency).ok());
   problem.saliency = std::make_shared<SaliencyGp>(std::move(gp).value());
-  auto link_model = LinkModel::Create(LinkModelOptions{});
-  EXPECT_TRUE(link_model.ok());
-  problem.link_model = std::make_shared<LinkModel>(std::move(link_model).value());
+  problem.link_model = GenerousLinkModel();
 
   problem.T_v_c = DownLookingCamera();
   problem.footprint_radius = options.footprint_radius;
@@ -117,6 +118,27 @@ std::unique_ptr<SurveyFixture> MakeSurveyFixture(const SurveyFixtureOptions& opt
   problem.depth_information = 1e4;
   problem.attitude_information = Eigen::Matrix2d::Identity() * 1e5;
   return fixture;
+}
+
+std::shared_ptr<const LinkModel> GenerousLinkModel() {
+  LinkModelOptions options;
+  auto table = SampleLinkPrior(options.bins, [](double a, double b) {
+    const double x = std::sqrt(std::clamp(a, 0.0, 1.0) * std::clamp(b, 0.0, 1.0));
+    return 0.05 + 0.9 * x * x * (3.0 - 2.0 * x);
+  });
+  EXPECT_TRUE(table.ok());
+  options.prior_table = *table;
+  auto model = LinkModel::Create(options);
+  EXPECT_TRUE(model.ok());
+  return std::make_shared<LinkModel>(std::move(model).value());
+}
+
+std::shared_ptr<const LinkModel> ConstantLinkModel(double probability) {
+  LinkModelOptions options;
+  options.prior_table = Eigen::MatrixXd::Constant(options.bins, options.bins, probability);
+  auto model = LinkModel::Create(options);
+  EXPECT_TRUE(model.ok());
+  return std::make_shared<LinkModel>(std::move(model).value());
 }
 
 }  // namespace oasis::testing

@@ -37,6 +37,13 @@ Pose3 DownLookingCamera();
 Matrix6d OdometryInformation();
 Eigen::Matrix<double, 5, 5> RegistrationInformation();
 
+// The fixture's link model: a prior that expects registrations between moderately textured
+// images, 0.05 + 0.9·smoothstep(√(S_t·S_v)) (more generous than DefaultLinkPrior, so that the
+// planner tests' paths near the salient keyframes propose registrations).
+std::shared_ptr<const LinkModel> GenerousLinkModel();
+// A link model whose P_L is `probability` everywhere (a constant prior table).
+std::shared_ptr<const LinkModel> ConstantLinkModel(double probability);
+
 std::unique_ptr<SurveyFixture> MakeSurveyFixture(const SurveyFixtureOptions& options = {});
 
 }  // namespace oasis::testing

@@ -73,14 +73,22 @@ SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries) {
 }
 
 PredictionErrors ComputePredictionErrors(const SurveyResult& result) {
-  std::vector<double> uncertainty, length;
+  std::vector<double> uncertainty, length, bias;
+  PredictionErrors errors;
   for (const PlanningEventRecord& event : result.planning_events) {
     if (!std::isfinite(event.actual_uncertainty) || !(event.actual_length > 0.0)) continue;
-    uncertainty.push_back(std::abs(event.predicted_uncertainty - event.actual_uncertainty) /
-                          event.actual_uncertainty);
+    const double ratio = event.predicted_uncertainty / event.actual_uncertainty;
+    uncertainty.push_back(std::abs(ratio - 1.0));
+    bias.push_back(ratio - 1.0);
     length.push_back(std::abs(event.predicted_length - event.actual_length) / event.actual_length);
+    errors.expected_registrations += event.expected_registrations;
+    errors.actual_registrations += event.actual_registrations;
   }
-  return {Median(uncertainty), Median(length), static_cast<int>(uncertainty.size())};
+  errors.median_uncertainty_relative_error = Median(uncertainty);
+  errors.median_length_relative_error = Median(length);
+  errors.median_uncertainty_bias = Median(bias);
+  errors.events = static_cast<int>(uncertainty.size());
+  return errors;
 }
 
 std::string SummaryJson(const SurveyResult& result) {
@@ -99,7 +107,21 @@ std::string SummaryJson(const SurveyResult& result) {
   json.Key("events_compared").Int(errors.events);
   json.Key("median_uncertainty_relative_error").Double(errors.median_uncertainty_relative_error);
   json.Key("median_length_relative_error").Double(errors.median_length_relative_error);
+  json.Key("median_uncertainty_bias").Double(errors.median_uncertainty_bias);
+  json.Key("expected_registrations").Double(errors.expected_registrations);
+  json.Key("actual_registrations").Int(errors.actual_registrations);
   json.EndObject();
+  // Every registration attempt's predicted P_L (as the planner would have used it then), binned,
+  // against the observed frequency of loop closures: the reliability diagram.
+  json.Key("link_reliability").BeginArray();
+  for (const ProbabilityBins::Bin& bin : result.link_reliability) {
+    json.BeginObject();
+    json.Key("low").Double(bin.low).Key("high").Double(bin.high);
+    json.Key("attempts").Int(bin.predictions).Key("successes").Int(bin.successes);
+    json.Key("mean_predicted").Double(bin.mean_predicted()).Key("observed").Double(bin.observed());
+    json.EndObject();
+  }
+  json.EndArray();
   json.Key("planning_events").BeginArray();
   for (const PlanningEventRecord& e : result.planning_events) {
     json.BeginObject();
@@ -112,7 +134,9 @@ std::string SummaryJson(const SurveyResult& result) {
     json.Key("total_seconds").Double(e.total_seconds);
     json.Key("seconds_to_best").Double(e.seconds_to_best);
     json.Key("action").String(e.action);
+    json.Key("fallback_reason").String(e.fallback_reason);
     json.Key("predicted_uncertainty").Double(e.predicted_uncertainty);
+    json.Key("weighted_uncertainty").Double(e.weighted_uncertainty);
     json.Key("predicted_length_m").Double(e.predicted_length);
     json.Key("expected_registrations").Double(e.expected_registrations);
     json.Key("actual_uncertainty").Double(e.actual_uncertainty);

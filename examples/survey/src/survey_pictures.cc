@@ -137,6 +137,25 @@ Status WriteSurveyPictures(const SurveyResult& result, const World& world, const
     right.AddGrid("S_L", TrueSaliencyGrid(world), 0.0, 1.0);
     OASIS_RETURN_IF_ERROR(plot::WritePngRow({&left, &right}, In(directory, "saliency.png")));
   }
+  if (!result.link_reliability.empty()) {
+    // Bins with attempts: observed frequency against mean prediction, on the diagonal when
+    // calibrated. Marker size does not show counts; summary.json has them.
+    plot::Figure figure(650, 600);
+    figure.SetTitle(Title(result, "link reliability")).SetXLabel("predicted P_L (bin mean)").SetYLabel("observed loop-closure frequency");
+    figure.SetXRange(0.0, 1.0).SetYRange(0.0, 1.0);
+    figure.AddLine("perfect calibration", {0.0, 1.0}, {0.0, 1.0}, plot::kGray, 1, true);
+    std::vector<double> predicted, observed, sparse_predicted, sparse_observed;
+    for (const ProbabilityBins::Bin& bin : result.link_reliability) {
+      if (bin.predictions == 0) continue;
+      const bool enough = bin.predictions >= kReliabilityMinAttempts;
+      (enough ? predicted : sparse_predicted).push_back(bin.mean_predicted());
+      (enough ? observed : sparse_observed).push_back(bin.observed());
+    }
+    figure.AddLine("bins with >= 20 attempts", predicted, observed, plot::kBlue, 2);
+    figure.AddPoints("bins with >= 20 attempts", predicted, observed, plot::kBlue, 5);
+    figure.AddPoints("bins with fewer", sparse_predicted, sparse_observed, plot::kOrange, 3);
+    OASIS_RETURN_IF_ERROR(figure.WritePng(In(directory, "link_reliability.png")));
+  }
   return Status::Ok();
 }
 

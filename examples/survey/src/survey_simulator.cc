@@ -69,6 +69,9 @@ class SurveySimulator::Impl {
   // The strategy's decision at the current exploring keyframe; may fill route_.
   Status Decide();
   Status PlanProposed(NodeId current);
+  // Dispatches the current snapshot and plans; an error says what failed (the snapshot, the
+  // plugin, the planner).
+  StatusOr<PlanResult> PlanOnSnapshot(NodeId current, const std::vector<Pose3>& lookahead);
   Status PlanPdn(NodeId current, double uncertainty);
   void StartRevisit(std::vector<Eigen::Vector3d> waypoints, double planned_length);
   StatusOr<Eigen::Vector3d> NextRoutePoint();
@@ -298,19 +301,24 @@ Status SurveySimulator::Impl::AttemptRegistrations(NodeId id, double true_salien
     RegistrationRecord record{target, id, false};
     CameraRegistrationMeasurement measurement;
     OASIS_ASSIGN_OR_RETURN(record.success, Register(target, id, true_saliency, &record, &measurement));
-    const double measured_target = result_.keyframes[target].measured_saliency;
-    const double measured_current = slam_.graph().Metadata(id)->local_saliency;
-    if (plugin_ != nullptr) {
-      OASIS_RETURN_IF_ERROR(plugin_->RecordRegistrationAttempt(measured_target, measured_current, record.success));
+    bool added = false;
+    if (record.success) {
+      OASIS_ASSIGN_OR_RETURN(added, slam_.AddRegistration(target, id, measurement));
+      record.rejected = !added;
     }
-    OASIS_RETURN_IF_ERROR(pdn_link_model_.RecordAttempt(measured_target, measured_current, record.success));
-    if (!record.success) {
-      result_.registrations.push_back(record);
-      continue;
-    }
-    OASIS_ASSIGN_OR_RETURN(const bool added, slam_.AddRegistration(target, id, measurement));
-    record.rejected = !added;
     result_.registrations.push_back(record);
+    // The models learn loop closures: a registration SLAM's screening refused informs nothing.
+    ActiveSlamPlugin::RegistrationAttempt attempt;
+    attempt.target_saliency = result_.keyframes[target].measured_saliency;
+    attempt.virtual_saliency = slam_.graph().Metadata(id)->local_saliency;
+    attempt.success = added;
+    if (plugin_ != nullptr) {
+      OASIS_ASSIGN_OR_RETURN(const Pose3 estimate, slam_.Estimate(id));
+      attempt.position = estimate.translation;
+      OASIS_RETURN_IF_ERROR(plugin_->RecordRegistrationAttempt(attempt));
+    }
+    OASIS_RETURN_IF_ERROR(
+        pdn_link_model_.RecordAttempt(attempt.target_saliency, attempt.virtual_saliency, added));
     if (!added) continue;
     closed = true;
     ++closures_;
@@ -379,7 +387,12 @@ Status SurveySimulator::Impl::Decide() {
 }
 
 Status SurveySimulator::Impl::PlanPdn(NodeId current, double uncertainty) {
-  OASIS_ASSIGN_OR_RETURN(const CovarianceRecovery* covariance, slam_.Covariance());
+  const StatusOr<const CovarianceRecovery*> recovered = slam_.Covariance();
+  if (!recovered.ok()) {
+    LOG(WARNING) << "PDN at keyframe " << current << " explores: " << recovered.status().ToString();
+    return Status::Ok();
+  }
+  const CovarianceRecovery* covariance = *recovered;
   PdnInputs inputs;
   inputs.T_v_c = T_v_c_;
   inputs.odometry_information = slam_.odometry_information();
@@ -419,16 +432,21 @@ Status SurveySimulator::Impl::PlanProposed(NodeId current) {
   // A plan still being carried out is replaced: it has no outcome to compare with.
   for (const PendingEvent& pending : pending_) result_.planning_events[pending.index].superseded = true;
   pending_.clear();
-  OASIS_ASSIGN_OR_RETURN(std::shared_ptr<const InformationSnapshot> snapshot, slam_.Snapshot());
-  host_.Dispatch(snapshot);
-  const PluginState state = host_.states().front();
-  if (!state.enabled) return InternalError("the active SLAM plugin was disabled: " + state.failure);
-  const StatusOr<PlanResult> plan = plugin_->Plan(current, lookahead);
-  if (!plan.ok()) return plan.status().WithContext("planning event at keyframe " + std::to_string(current));
-
   PlanningEventRecord event;
   event.keyframe = current;
   event.path_length = path_length_;
+  event.actual_uncertainty = std::nan("");
+  event.actual_length = std::nan("");
+  const StatusOr<PlanResult> plan = PlanOnSnapshot(current, lookahead);
+  if (!plan.ok()) {
+    // The survey goes on exploring; the event says why it could not plan.
+    event.action = ToString(PlanAction::kExplore);
+    event.fallback_reason = plan.status().ToString();
+    event.predicted_uncertainty = event.predicted_length = std::nan("");
+    LOG(WARNING) << "planning event at keyframe " << current << " explores: " << event.fallback_reason;
+    result_.planning_events.push_back(event);
+    return Status::Ok();
+  }
   event.candidates_propagated = plan->stats.candidates_propagated;
   event.candidates_processed = plan->stats.candidates_processed;
   event.iterations = plan->stats.iterations;
@@ -438,9 +456,8 @@ Status SurveySimulator::Impl::PlanProposed(NodeId current) {
   event.action = ToString(plan->action);
   event.predicted_uncertainty = plan->predicted_uncertainty;
   event.predicted_length = plan->predicted_length;
+  event.weighted_uncertainty = plan->weighted_uncertainty;
   event.expected_registrations = plan->expected_registrations;
-  event.actual_uncertainty = std::nan("");
-  event.actual_length = std::nan("");
   result_.planning_events.push_back(event);
   pending_.push_back({static_cast<int>(result_.planning_events.size()) - 1, s_end, path_length_, closures_});
   if (plan->action == PlanAction::kRevisit) {
@@ -449,6 +466,18 @@ Status SurveySimulator::Impl::PlanProposed(NodeId current) {
     StartRevisit(std::move(waypoints), plan->revisit_distance);
   }
   return Status::Ok();
+}
+
+StatusOr<PlanResult> SurveySimulator::Impl::PlanOnSnapshot(NodeId current,
+                                                          const std::vector<Pose3>& lookahead) {
+  StatusOr<std::shared_ptr<const InformationSnapshot>> snapshot = slam_.Snapshot();
+  if (!snapshot.ok()) return snapshot.status().WithContext("SLAM snapshot");
+  host_.Dispatch(*std::move(snapshot));
+  const PluginState state = host_.states().front();
+  if (!state.enabled) return FailedPreconditionError("the active SLAM plugin is disabled: " + state.failure);
+  const StatusOr<PlanResult> plan = plugin_->Plan(current, lookahead);
+  if (!plan.ok()) return plan.status().WithContext("planner");
+  return plan;
 }
 
 void SurveySimulator::Impl::ResolvePendingEvents() {
@@ -534,7 +563,10 @@ StatusOr<SurveyResult> SurveySimulator::Impl::Run(const ProgressCallback& progre
     record.final_estimate = final_estimate.translation;
   }
   OASIS_RETURN_IF_ERROR(FitFinalSaliency());
-  if (plugin_ != nullptr) OASIS_RETURN_IF_ERROR(host_.StopAll());
+  if (plugin_ != nullptr) {
+    result_.link_reliability = plugin_->link_reliability().bins();
+    OASIS_RETURN_IF_ERROR(host_.StopAll());
+  }
   result_.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (imagery_ != nullptr) {

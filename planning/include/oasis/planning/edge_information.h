@@ -71,6 +71,7 @@ struct EdgeStep {
 };
 
 struct EdgeInformation {
+  Pose3 tail;                // x_0
   std::vector<Pose3> poses;  // x_1 … x_m
   double length = 0.0;       // metres
   std::vector<InformationBlock> blocks;
@@ -87,6 +88,14 @@ struct EdgeInformation {
 StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3& head,
                                                  double spacing, const PlanningProblem& problem,
                                                  const LinkProposer& proposer);
+
+// The same edge with its registrations' outcomes decided: links[j] (in `links` order) made with
+// weight 1 where succeeded[j], left out where not — one sample of what the robot will measure
+// (ExpectedPathUncertainty). InvalidArgument unless there is one outcome per link; `problem` must
+// be the one the edge was computed for.
+StatusOr<EdgeInformation> EdgeWithOutcomes(const EdgeInformation& edge,
+                                           const std::vector<bool>& succeeded,
+                                           const PlanningProblem& problem);
 
 // The interpolated poses x_1 … x_m from tail to head, at most `spacing` apart.
 std::vector<Pose3> InterpolatePoses(const Pose3& tail, const Pose3& head, double spacing);

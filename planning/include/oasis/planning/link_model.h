@@ -56,10 +56,14 @@ StatusOr<double> CensoredNormalExpectation(const std::vector<double>& knots,
                                            const std::vector<double>& values, double mean,
                                            double stddev);
 
-// The default prior success probability (our choice):
-//   p0(a, b) = 0.05 + 0.9 · h(√(a b)),   h(x) = x² (3 − 2x)  (smoothstep on [0, 1]),
-// nondecreasing in both arguments, 0.05 when either image is featureless, 0.5 at (½, ½), 0.95 at
-// (1, 1): a registration needs texture in both images. Arguments are clamped to [0, 1].
+// The default prior success probability (our choice, conservative):
+//   p0(a, b) = 0.9 · min(a, b)²,
+// nondecreasing in both arguments. A registration needs texture in both images, so the weaker
+// image decides, and weakly textured pairs get almost nothing: 0 when either image is featureless,
+// 0.02 at (0.85, 0.15), 0.225 at (½, ½), 0.9 at (1, 1). (The earlier 0.05 + 0.9·smoothstep(√(a b))
+// gave 0.31 at (0.85, 0.15) where registrations of such pairs succeed about 1 % of the time.)
+// Being low where the robot has not tried, it is raised by the attempts that succeed. Arguments
+// are clamped to [0, 1].
 double DefaultLinkPrior(double target_saliency, double virtual_saliency);
 
 // A bins × bins prior table: prior(c_i, c_j) at the bin centres c_i = (i + ½)/bins.

@@ -17,6 +17,7 @@ namespace oasis {
 
 class SaliencyGp;
 class LinkModel;
+class LinkCalibration;
 
 // The surveyed area: a rectangle origin + a·axis_u + b·axis_v, a ∈ [0, length_u], b ∈ [0, length_v]
 // (seafloor: a horizontal rectangle at the survey depth; hull: a vertical one along the hull).
@@ -44,6 +45,9 @@ struct PlanningProblem {
 
   std::shared_ptr<const SaliencyGp> saliency;  // predicts S_L at virtual poses
   std::shared_ptr<const LinkModel> link_model;  // registration success g and P_L
+  // Maps the link model's P_L to the probability the planner uses (LinkCalibration, fitted to the
+  // outcomes so far); null: P_L as the link model gives it.
+  std::shared_ptr<const LinkCalibration> link_calibration;
 
   Pose3 T_v_c;  // camera in vehicle (the extrinsic)
   // A past keyframe can register with a virtual pose when their positions are closer than this

@@ -27,6 +27,7 @@
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/core/status.h"
 #include "oasis/planning/candidate_tree.h"
+#include "oasis/planning/expected_uncertainty.h"
 #include "oasis/planning/link_proposal.h"
 #include "oasis/planning/path_evaluator.h"
 #include "oasis/planning/planner_stats.h"
@@ -65,6 +66,13 @@ struct RrgPlannerOptions {
   // candidate (the paper's method, the oracle). Both are exact.
   enum class Evaluator { kReduced, kReference };
   Evaluator evaluator = Evaluator::kReduced;
+  // Outcome samples for the expected uncertainty of the two paths the event chooses between (the
+  // best revisit and exploring; ExpectedPathUncertainty: exact by enumeration up to
+  // log2(samples) uncertain registrations). The search ranks candidates by U of the P_L-weighted
+  // information (METHOD §5); step 2 of the selection and the predicted U use E[U] over the
+  // registrations' outcomes. 0: E[U] is not computed and the weighted U is used throughout (the
+  // paper's method). Default 64 (our choice), range [0, 1e6].
+  int expected_uncertainty_samples = 64;
   // Pruning rules (METHOD §6); a candidate that only travelled the look-ahead chain is never pruned.
   bool prune_dominated = true;   // drop P' if another candidate at its vertex has U ≤ and d ≤
   bool prune_by_cost_bound = true;  // drop P' if (1 − α) d/d_upper alone exceeds exploring's cost
@@ -89,11 +97,14 @@ struct PlanResult {
   std::vector<Pose3> path;
   // Its off-policy part (empty when exploring): the revisit, ending back at the current pose.
   std::vector<Pose3> revisit_path;
-  double predicted_uncertainty = 0.0;  // U at the end of the selected path
+  // U at the end of the selected path: E[U] over its registrations' outcomes (U of the
+  // P_L-weighted information when expected_uncertainty_samples is 0).
+  double predicted_uncertainty = 0.0;
+  double weighted_uncertainty = 0.0;   // U of the P_L-weighted information, the search's ranking
   double predicted_cost = 0.0;
   double predicted_length = 0.0;       // metres, the selected path
   double revisit_distance = 0.0;       // d(P)
-  double explore_uncertainty = 0.0;    // U and C of continuing to explore
+  double explore_uncertainty = 0.0;    // U (as predicted_uncertainty) and C of continuing to explore
   double explore_cost = 0.0;
   double expected_registrations = 0.0; // Σ P_L along the selected path
   PlannerStats stats;
@@ -132,7 +143,9 @@ class RrgPlanner {
   bool AdmitAtVertex(int candidate);
   double Cost(double uncertainty, double revisit_distance) const;
   void UpdateBest(int candidate);
-  PlanResult MakeResult(PlannerStatus status) const;
+  // E[U] of a candidate's path (its weighted U when expected_uncertainty_samples is 0).
+  StatusOr<double> ExpectedUncertainty(int candidate) const;
+  StatusOr<PlanResult> MakeResult(PlannerStatus status) const;
   double ElapsedSeconds() const;
   // The running Solve's time budget is spent or its stop flag raised (never during Initialize).
   bool Interrupted() const { return running_ != nullptr && running_->Interrupted(); }

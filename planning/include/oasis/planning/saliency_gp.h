@@ -54,12 +54,13 @@ namespace oasis {
 
 // The constant prior mean m of the GP.
 enum class PriorMean {
-  // m = constant_prior_mean.
+  // m = constant_prior_mean. Our default, with m = 0: far from the data the prediction reverts to
+  // "no texture known" with the prior variance σ0, so unexplored ground looks uncertain, not
+  // salient. (The training mean made a survey whose first trackline is salient predict salient
+  // imagery everywhere it had not been, with the confidence of a σ0 fitted to one homogeneous
+  // trackline: P_L 0.87 where 0.013 came true.)
   kConstant,
-  // m = the mean of the training targets (constant_prior_mean when there are none). Our default:
-  // far from the data the prediction should revert to the typical saliency seen so far in this
-  // survey, not to "no texture" (0), which would make every unexplored place look useless for a
-  // loop closure, nor to an arbitrary 0.5.
+  // m = the mean of the training targets (constant_prior_mean when there are none).
   kTrainingMean,
 };
 const char* ToString(PriorMean prior_mean);
@@ -126,8 +127,8 @@ struct SaliencyGpOptions {
   double survey_heading = 0.0;
   // Seafloor or hull survey (see SurveyPlane). Default kHorizontal.
   SurveyPlane survey_plane = SurveyPlane::kHorizontal;
-  // Which constant prior mean (see PriorMean). Default kTrainingMean.
-  PriorMean prior_mean = PriorMean::kTrainingMean;
+  // Which constant prior mean (see PriorMean). Default kConstant.
+  PriorMean prior_mean = PriorMean::kConstant;
   // m for kConstant, and for kTrainingMean without training points. Default 0, range [0, 1].
   double constant_prior_mean = 0.0;
   // PredictBatch shares forward substitutions among queries when the Cholesky factor has at

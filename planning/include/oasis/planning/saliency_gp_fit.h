@@ -37,9 +37,21 @@ struct SaliencyGpFitOptions {
   // [1, 20]; 0 < min ≤ max, finite.
   double min_length_scale = 1.0;
   double max_length_scale = 20.0;
-  // Bounds on the signal variance σ0. Defaults [1e-3, 100]; 0 < min ≤ max, finite.
-  double min_signal_variance = 1e-3;
-  double max_signal_variance = 100.0;
+  // Whether l is also capped at the training data's extent across the tracklines plus two
+  // trackline spacings (2 + the span of the scaled cross-track coordinate), but not below
+  // min_length_scale. Default true (our choice): one trackline says nothing about how far
+  // saliency stays alike across tracklines, and a long l fitted to one homogeneous trackline
+  // made the next trackline look as salient as it, with near-zero variance. With the cap, the
+  // trackline next to a single surveyed one keeps correlation 0.17 with it (the profile at d/l =
+  // ½) and mostly reverts to the prior, and l may grow as the tracklines that could support it
+  // are surveyed. (2 rather than 1: at l = 1 neighbouring keyframes are uncorrelated, and signal
+  // and noise cannot be told apart.)
+  bool cap_length_scale_by_cross_track_span = true;
+  // Bounds on the signal variance σ0. Defaults [0.1, 1] (our choice: saliency lies in [0, 1], so
+  // σ0 > 1 is never needed, and the floor keeps what lies beyond the data uncertain — a σ0 fitted
+  // to a homogeneous trackline went down to 1e-3); 0 < min ≤ max, finite.
+  double min_signal_variance = 0.1;
+  double max_signal_variance = 1.0;
   // Bounds on the noise variance σn². Defaults [1e-4, 10]; 0 < min ≤ max, finite.
   double min_noise_variance = 1e-4;
   double max_noise_variance = 10.0;
@@ -69,7 +81,7 @@ struct SaliencyGpFitSummary {
 };
 
 // Returns `start` with length_scale, signal_variance and noise_variance replaced by the fitted
-// ones. InvalidArgument for invalid `start` or `fit` options (naming the field), no training
+// ones (within the bounds, l also within the cross-track cap when it is on). InvalidArgument for invalid `start` or `fit` options (naming the field), no training
 // points, or bad training data (as SaliencyGp::Train); NumericalFailure if a factorization fails
 // for lack of memory, or if no hyper-parameters within the bounds give a positive definite C.
 // `summary` may be null.

@@ -6,7 +6,13 @@
 // known. At a planning event the robot asks Plan(current keyframe, look-ahead poses of its nominal
 // policy) and gets the action (explore or revisit), the path, the predicted U and length and the
 // Table 3 statistics; after each registration attempt it reports the outcome with
-// RecordRegistrationAttempt, so the plugin learns g(S_Lt, S_Lv) itself.
+// RecordRegistrationAttempt, so the plugin learns g(S_Lt, S_Lv) itself. Given where the new
+// keyframe was taken, the attempt is also scored as a prediction: the P_L the planner would have
+// predicted there from the latest snapshot (the GP's prediction at that position, the link model
+// and calibration as they stood) against the outcome. Those pairs recalibrate P_L online
+// (LinkCalibration) and make the run's reliability diagram (link_reliability()). The prediction is
+// honest only while the latest snapshot does not yet hold the new keyframe's saliency: report an
+// attempt before dispatching a snapshot that contains its keyframe.
 //
 // Config keys (all optional; defaults in brackets):
 //   survey:  keyframe_spacing (Δd: the GP's along-track unit and the odometry step) [0.5]
@@ -31,9 +37,11 @@
 //            through the current pose [the keyframes' bounding box, grown by region_margin [2] m]
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
+#include "oasis/planning/link_calibration.h"
 #include "oasis/planning/link_model.h"
 #include "oasis/planning/rrg_planner.h"
 #include "oasis/planning/saliency_gp.h"
@@ -54,10 +62,26 @@ class ActiveSlamPlugin final : public Plugin {
   // Plans one event on the latest snapshot. FailedPrecondition before the first snapshot;
   // errors of the problem (unknown current node, empty look-ahead, ...) name the field.
   StatusOr<PlanResult> Plan(NodeId current_node, const std::vector<Pose3>& lookahead);
-  // Teaches the link model one registration outcome (saliencies in [0, 1]).
+  // One registration attempt SLAM made between an older keyframe (the target) and a new one.
+  struct RegistrationAttempt {
+    double target_saliency = 0.0;   // measured S_L of the target's image, [0, 1]
+    double virtual_saliency = 0.0;  // measured S_L of the new keyframe's image, [0, 1]
+    // Where the new keyframe was taken (world frame, the SLAM estimate); not finite: unknown, and
+    // the attempt teaches the link model only.
+    Eigen::Vector3d position = Eigen::Vector3d::Constant(std::nan(""));
+    bool success = false;  // a loop closure SLAM added
+  };
+  // Teaches the link model one registration outcome and, with a position after the first
+  // snapshot, scores and records the prediction (see the file comment). InvalidArgument naming the
+  // saliency outside [0, 1]; nothing is recorded then.
+  Status RecordRegistrationAttempt(const RegistrationAttempt& attempt);
   Status RecordRegistrationAttempt(double target_saliency, double virtual_saliency, bool success);
 
   const LinkModel& link_model() const { return *link_model_; }
+  const LinkCalibration& link_calibration() const { return *link_calibration_; }
+  // The predictions scored so far (calibrated, as the planner would have used them) against their
+  // outcomes: the reliability diagram.
+  const ProbabilityBins& link_reliability() const { return link_reliability_; }
   std::shared_ptr<const SaliencyGp> saliency() const { return saliency_; }
   std::shared_ptr<const InformationSnapshot> snapshot() const { return snapshot_; }
   const RrgPlannerOptions& planner_options() const { return settings_.planner; }
@@ -88,6 +112,8 @@ class ActiveSlamPlugin final : public Plugin {
   Settings settings_;
 
   std::shared_ptr<LinkModel> link_model_ = std::make_shared<LinkModel>();
+  std::shared_ptr<LinkCalibration> link_calibration_ = std::make_shared<LinkCalibration>();
+  ProbabilityBins link_reliability_;
   std::shared_ptr<const SaliencyGp> saliency_;
   std::shared_ptr<const InformationSnapshot> snapshot_;
   SaliencyGpOptions fitted_gp_options_;  // the last fitted hyperparameters (settings_.gp before)

@@ -80,8 +80,8 @@ struct Scenario {
   // --- SLAM ---
   // 1: SLAM screens each registration before adding it — a χ² test (5 DOF, 99.9 %) of its
   // innovation against the current estimate and its covariance — and gives the ones it keeps a
-  // Cauchy loss (scale 3σ). 0 (default): every registration is added as measured.
-  int screen_registrations = 0;
+  // Cauchy loss (scale 3σ). 1 is the default; 0: every registration is added as measured.
+  int screen_registrations = 1;
 
   // --- Sensor noise (1σ) ---
   // Odometry per Δd of travel: x, y, z (m), roll, pitch, yaw (rad), in the vehicle frame; a step

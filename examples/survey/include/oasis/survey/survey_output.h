@@ -20,11 +20,16 @@ double Median(std::vector<double> values);
 double Quantile(std::vector<double> values, double q);
 // The median over runs of every summary key (oasis_compare).
 SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries);
-// Median |predicted − actual| / actual of U and of length over the resolved planning events
-// (NaN when none): the paper's Fig. 17 as two numbers.
+// How the resolved planning events' predictions (those whose look-ahead end was reached) came
+// true: the medians of |predicted − actual| / actual of U and of length (the paper's Fig. 17 as
+// two numbers) and of predicted/actual − 1 of U (its bias; NaN when no event resolved), and the
+// expected registrations (Σ P_L) beside the loop closures made, summed over those events.
 struct PredictionErrors {
   double median_uncertainty_relative_error = 0.0;
   double median_length_relative_error = 0.0;
+  double median_uncertainty_bias = 0.0;
+  double expected_registrations = 0.0;
+  int actual_registrations = 0;
   int events = 0;
 };
 PredictionErrors ComputePredictionErrors(const SurveyResult& result);

@@ -4,6 +4,8 @@
 //   trajectory_time.png   cross-track position against time (revisits show as excursions), links
 //   uncertainty.png       U/U_upper against path length, exploring and revisiting, the threshold
 //   saliency.png          the GP's predicted saliency map beside the true one
+//   link_reliability.png  (proposed strategy) the reliability diagram: per bin of predicted P_L,
+//                         the observed frequency of loop closures against the mean prediction
 // and, for oasis_compare, the uncertainty curves of several runs in one figure.
 #pragma once
 
@@ -15,6 +17,10 @@
 #include "oasis/survey/world.h"
 
 namespace oasis::survey {
+
+// Bins of the reliability diagram with fewer attempts than this are drawn apart (too few to
+// judge calibration by).
+inline constexpr int kReliabilityMinAttempts = 20;
 
 // Writes the four pictures into `directory` (which must exist); errors name the file.
 Status WriteSurveyPictures(const SurveyResult& result, const World& world, const SaliencyGp& saliency,

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "oasis/core/node_id.h"
+#include "oasis/planning/link_calibration.h"
 #include "oasis/survey/strategy.h"
 
 namespace oasis::survey {
@@ -85,7 +86,11 @@ struct PlanningEventRecord {
   double total_seconds = 0.0;
   double seconds_to_best = 0.0;
   std::string action;                // "explore" | "revisit"
-  double predicted_uncertainty = 0.0;
+  // Why the event could not plan and explored instead (the snapshot, the plugin or the planner
+  // failed; the survey goes on); empty when it planned. Predictions are NaN then.
+  std::string fallback_reason;
+  double predicted_uncertainty = 0.0;  // E[U] over the registrations' outcomes
+  double weighted_uncertainty = 0.0;   // U of the P_L-weighted information (METHOD §5)
   double predicted_length = 0.0;     // metres to the end of the look-ahead
   double expected_registrations = 0.0;  // Σ P_L of the registrations the selected path proposes
   // Measured when the vehicle reaches the end of the look-ahead: NaN if the survey ended first or
@@ -122,6 +127,9 @@ struct SurveyResult {
   std::vector<RegistrationRecord> registrations;
   std::vector<RevisitRecord> revisits;
   std::vector<PlanningEventRecord> planning_events;
+  // Proposed strategy: the planner's predicted P_L of every registration attempt against its
+  // outcome (ActiveSlamPlugin::link_reliability); empty for the other strategies.
+  std::vector<ProbabilityBins::Bin> link_reliability;
   double wall_seconds = 0.0;
   std::string imagery = "synthetic";  // or the KeyframeImagery's name
   ImageryTimings imagery_timings;     // zero for synthetic imagery

@@ -1,0 +1,189 @@
+// bench_predictions: do the proposed planner's predictions come true? Runs the proposed strategy
+// with a deterministic budget and compares, over the planning events whose look-ahead end was
+// reached ("executed"), the predicted U (E[U] over the registrations' outcomes) with the U the
+// vehicle then had, and the expected registrations (Σ P_L) with the loop closures made; and,
+// over every registration attempt, the predicted P_L (binned) against the observed frequency.
+//
+//   bench_predictions [--scenario=basin-band | --scenario_file=F] [--seeds=1,2,3]
+//                     [--iterations=40] [--budget_ms=0] [--jobs=N] [--imagery=synthetic|rendered]
+//                     [--json=OUT]
+//
+// Prints a line per seed and the pooled figures: the median of |predicted/actual − 1| and of
+// predicted/actual − 1 over all executed events, Σ expected and made registrations and their
+// ratio, the reliability diagram pooled over the seeds with the largest |observed − predicted|
+// among bins of ≥ 20 attempts, and the wall time.
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "oasis/core/atomic_file.h"
+#include "oasis/examples/flag_lists.h"
+#include "oasis/examples/json_writer.h"
+#include "oasis/rendered_survey/imagery_flags.h"
+#include "oasis/survey/scenario_choice.h"
+#include "oasis/survey/survey_output.h"
+#include "oasis/survey/survey_pictures.h"
+#include "oasis/survey/survey_simulator.h"
+
+DEFINE_string(scenario, "", "built-in scenario (default basin-band)");
+DEFINE_string(scenario_file, "", "a scenario file instead of --scenario");
+DEFINE_string(seeds, "1,2,3", "seeds");
+DEFINE_int32(iterations, 40, "RRG iterations per planning event (the deterministic budget)");
+DEFINE_double(budget_ms, 0.0, "time cap per planning event, ms (0: none, deterministic)");
+DEFINE_int32(jobs, 0, "parallel runs (0: one per core)");
+DEFINE_string(json, "", "write the figures here (JSON)");
+
+namespace oasis::benchmarks {
+namespace {
+
+using survey::PlanningEventRecord;
+using survey::SurveyResult;
+
+int Fail(int code, const Status& status) {
+  std::fprintf(stderr, "bench_predictions: %s\n", status.ToString().c_str());
+  return code;
+}
+
+struct Figures {
+  int events = 0;
+  double median_absolute_error = std::nan("");  // of predicted/actual − 1
+  double median_bias = std::nan("");
+  double expected_registrations = 0.0;
+  int made_registrations = 0;
+};
+
+Figures FiguresOf(const std::vector<const SurveyResult*>& runs) {
+  std::vector<double> absolute, bias;
+  Figures figures;
+  for (const SurveyResult* run : runs) {
+    for (const PlanningEventRecord& event : run->planning_events) {
+      if (!std::isfinite(event.actual_uncertainty) || !(event.actual_length > 0.0)) continue;
+      const double error = event.predicted_uncertainty / event.actual_uncertainty - 1.0;
+      absolute.push_back(std::abs(error));
+      bias.push_back(error);
+      figures.expected_registrations += event.expected_registrations;
+      figures.made_registrations += event.actual_registrations;
+    }
+  }
+  figures.events = static_cast<int>(absolute.size());
+  figures.median_absolute_error = survey::Median(absolute);
+  figures.median_bias = survey::Median(bias);
+  return figures;
+}
+
+void PrintFigures(const char* label, const Figures& f) {
+  std::printf("%-10s %6d %10.3f %+10.3f %10.1f %6d %8.2f\n", label, f.events, f.median_absolute_error,
+              f.median_bias, f.expected_registrations, f.made_registrations,
+              f.made_registrations > 0 ? f.expected_registrations / f.made_registrations : std::nan(""));
+}
+
+int Main() {
+  auto scenario = survey::ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
+  if (!scenario.ok()) return Fail(1, scenario.status());
+  const auto seeds = ParseSeedList(FLAGS_seeds, "seeds");
+  if (!seeds.ok()) return Fail(1, seeds.status());
+  if (seeds->empty()) return Fail(1, InvalidArgumentError("--seeds is empty"));
+  scenario->iterations = FLAGS_iterations;
+  scenario->budget_ms = FLAGS_budget_ms;
+  if (const Status valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
+  const auto imagery = rendered_survey::ImageryFromFlags(&*scenario);
+  if (!imagery.ok()) return Fail(1, imagery.status());
+
+  const int jobs = FLAGS_jobs > 0 ? FLAGS_jobs : std::max(1u, std::thread::hardware_concurrency());
+  rendered_survey::ShareCoresWithParallelRuns(std::min<int>(jobs, static_cast<int>(seeds->size())));
+  std::vector<StatusOr<SurveyResult>> results(seeds->size(), InternalError("not run"));
+  std::atomic<size_t> next{0};
+  std::mutex print;
+  const auto worker = [&] {
+    for (size_t i = next++; i < seeds->size(); i = next++) {
+      auto simulator = survey::SurveySimulator::Create(*scenario, survey::Strategy::kProposed, (*seeds)[i],
+                                                       imagery->Make((*seeds)[i]));
+      results[i] = simulator.ok() ? (*simulator)->Run() : StatusOr<SurveyResult>(simulator.status());
+      std::lock_guard<std::mutex> lock(print);
+      std::fprintf(stderr, "  seed %u done%s\n", (*seeds)[i], results[i].ok() ? "" : " (failed)");
+    }
+  };
+  std::fprintf(stderr, "bench_predictions: %s, %s, proposed, %d iterations, budget %g ms, %zu seeds on %d threads\n",
+               scenario->name.c_str(), imagery->description.c_str(), FLAGS_iterations, FLAGS_budget_ms,
+               seeds->size(), jobs);
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (std::thread& thread : threads) thread.join();
+
+  std::vector<const SurveyResult*> runs;
+  for (size_t i = 0; i < results.size(); ++i) {
+    if (!results[i].ok()) return Fail(2, results[i].status().WithContext("seed " + std::to_string((*seeds)[i])));
+    runs.push_back(&*results[i]);
+  }
+  std::printf("%s (%s), proposed, %d iterations per event, budget %g ms\n", scenario->name.c_str(),
+              imagery->description.c_str(), FLAGS_iterations, FLAGS_budget_ms);
+  std::printf("%-10s %6s %10s %10s %10s %6s %8s\n", "seed", "events", "med|r-1|", "med(r-1)", "expected",
+              "made", "exp/made");
+  double wall = 0.0;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    PrintFigures(("seed " + std::to_string((*seeds)[i])).c_str(), FiguresOf({runs[i]}));
+    wall += runs[i]->wall_seconds;
+  }
+  const Figures pooled = FiguresOf(runs);
+  PrintFigures("all", pooled);
+  std::printf("(r = predicted/actual U at the end of each executed event's look-ahead)\n");
+
+  // The reliability diagram pooled over the seeds.
+  std::vector<ProbabilityBins::Bin> bins = runs.front()->link_reliability;
+  for (size_t i = 1; i < runs.size(); ++i) {
+    for (size_t k = 0; k < bins.size() && k < runs[i]->link_reliability.size(); ++k) {
+      bins[k].predictions += runs[i]->link_reliability[k].predictions;
+      bins[k].successes += runs[i]->link_reliability[k].successes;
+      bins[k].predicted_sum += runs[i]->link_reliability[k].predicted_sum;
+    }
+  }
+  std::printf("\nreliability (all attempts, all seeds)\n%-12s %9s %10s %9s %8s\n", "P_L bin", "attempts",
+              "predicted", "observed", "|o-p|");
+  double worst = 0.0;
+  for (const ProbabilityBins::Bin& bin : bins) {
+    if (bin.predictions == 0) continue;
+    const double gap = std::abs(bin.observed() - bin.mean_predicted());
+    if (bin.predictions >= survey::kReliabilityMinAttempts) worst = std::max(worst, gap);
+    std::printf("[%.1f, %.1f)  %9d %10.3f %9.3f %8.3f%s\n", bin.low, bin.high, bin.predictions,
+                bin.mean_predicted(), bin.observed(), gap,
+                bin.predictions >= survey::kReliabilityMinAttempts ? "" : "  (few)");
+  }
+  std::printf("largest |observed - predicted| over bins with >= %d attempts: %.3f\n",
+              survey::kReliabilityMinAttempts, worst);
+  std::printf("wall time: %.1f s summed over the runs\n", wall);
+
+  if (!FLAGS_json.empty()) {
+    JsonWriter json;
+    json.BeginObject().Key("scenario").String(scenario->name).Key("imagery").String(imagery->description);
+    json.Key("iterations").Int(FLAGS_iterations).Key("budget_ms").Double(FLAGS_budget_ms);
+    json.Key("events").Int(pooled.events);
+    json.Key("median_absolute_relative_error").Double(pooled.median_absolute_error);
+    json.Key("median_relative_bias").Double(pooled.median_bias);
+    json.Key("expected_registrations").Double(pooled.expected_registrations);
+    json.Key("made_registrations").Int(pooled.made_registrations);
+    json.Key("largest_reliability_gap").Double(worst);
+    json.Key("wall_seconds").Double(wall);
+    json.EndObject();
+    const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    if (!written.ok()) return Fail(1, written);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace oasis::benchmarks
+
+int main(int argc, char** argv) {
+  gflags::SetUsageMessage("bench_predictions [--scenario=basin-band] [--seeds=1,2,3] [--iterations=40]");
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  google::InitGoogleLogging(argv[0]);
+  return oasis::benchmarks::Main();
+}

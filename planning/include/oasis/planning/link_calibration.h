@@ -1,0 +1,104 @@
+// LinkCalibration: online recalibration of predicted link probabilities against the outcomes of
+// the registrations the robot attempts (our addition to METHOD §4).
+//
+// The link model's P_L can be wrong in level however well g is learned: the saliency GP's
+// prediction at a place not yet imaged, the drift that spoils an expected overlap and SLAM's
+// screening all stand between a predicted and a real loop closure. So every attempt SLAM makes is
+// also scored as a prediction: P_L as the planner would have predicted it (the GP's prediction at
+// the new keyframe's position, before its image was seen) beside the outcome. The calibration
+// map c is the monotone regression of outcome on prediction, binned:
+//
+//   bin k of B over [0, 1]:  n_k predictions, s_k successes, Σp_k their sum;
+//   knot  x_k = (Σp_k + w c_k)/(n_k + w),   value  y_k = (s_k + w c_k)/(n_k + w),
+//
+// c_k the bin's centre and w the prior strength (w pseudo-attempts per bin that came true exactly
+// as predicted: with no outcomes c is the identity). y is projected onto nondecreasing sequences
+// by weighted pool-adjacent-violators (weights n_k + w), and c(p) interpolates (0, 0), (x_k, y_k)
+// and (1, 1) linearly: continuous, nondecreasing, c(0) = 0, c(1) = 1.
+//
+// ProbabilityBins is the tally behind it, and behind the reliability diagram of a run (predicted
+// probabilities, binned, against the observed success frequency).
+#pragma once
+
+#include <vector>
+
+#include "oasis/core/status.h"
+
+namespace oasis {
+
+// Predictions of an event's probability and their outcomes, in B equal bins over [0, 1] (bin k =
+// [k/B, (k+1)/B), the last closed).
+class ProbabilityBins {
+ public:
+  struct Bin {
+    double low = 0.0, high = 0.0;  // the bin's range of predicted probabilities
+    int predictions = 0;
+    int successes = 0;
+    double predicted_sum = 0.0;    // Σ of the predicted probabilities in the bin
+
+    double mean_predicted() const;  // NaN for an empty bin
+    double observed() const;        // successes / predictions; NaN for an empty bin
+  };
+
+  // InvalidArgument naming `bins` unless in [1, 1000].
+  static StatusOr<ProbabilityBins> Create(int bins);
+  ProbabilityBins() : ProbabilityBins(10) {}
+
+  // InvalidArgument "predicted probability must be in [0, 1], got …" (nothing recorded).
+  Status Add(double predicted, bool success);
+
+  const std::vector<Bin>& bins() const { return bins_; }
+  int predictions() const { return predictions_; }
+  int successes() const { return successes_; }
+  double predicted_sum() const { return predicted_sum_; }
+
+ private:
+  explicit ProbabilityBins(int bins);
+
+  std::vector<Bin> bins_;
+  int predictions_ = 0;
+  int successes_ = 0;
+  double predicted_sum_ = 0.0;
+};
+
+struct LinkCalibrationOptions {
+  // Bins over the predicted probability. Default 10, range [1, 1000].
+  int bins = 10;
+  // w, pseudo-attempts per bin at the identity. Default 10, range (0, 1e9]: the map moves halfway
+  // to a bin's observed frequency after w outcomes in it.
+  double prior_strength = 10.0;
+
+  Status Validate() const;  // names the field and its value
+};
+
+// A copyable value; const methods are thread-safe.
+class LinkCalibration {
+ public:
+  // The identity with default options.
+  LinkCalibration();
+  static StatusOr<LinkCalibration> Create(const LinkCalibrationOptions& options);
+
+  // Records a prediction and its outcome and refits the map (O(bins)). InvalidArgument for a
+  // prediction outside [0, 1] (nothing recorded).
+  Status Record(double predicted, bool success);
+
+  // c(predicted); predicted is clamped to [0, 1], NaN stays NaN.
+  double Calibrate(double predicted) const;
+
+  const LinkCalibrationOptions& options() const { return options_; }
+  const ProbabilityBins& outcomes() const { return outcomes_; }
+  // The map's knots and values (x_k, y_k), k < bins, after the monotone projection.
+  const std::vector<double>& knots() const { return knots_; }
+  const std::vector<double>& values() const { return values_; }
+
+ private:
+  LinkCalibration(const LinkCalibrationOptions& options, ProbabilityBins outcomes);
+  void Fit();
+
+  LinkCalibrationOptions options_;
+  ProbabilityBins outcomes_;
+  std::vector<double> knots_;
+  std::vector<double> values_;
+};
+
+}  // namespace oasis

@@ -1,0 +1,123 @@
+#include "oasis/planning/expected_uncertainty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+namespace oasis {
+namespace {
+
+constexpr int kMaxSamples = 1000000;
+
+// Where registration j of edge e sits among the path's uncertain registrations (−1: certain).
+struct LinkSlot {
+  int edge;
+  int link;
+  double probability;
+};
+
+// U of one outcome: the edges with links get their outcome re-assembled, the others are used as
+// they are.
+StatusOr<double> OutcomeUncertainty(const PathEvaluator& evaluator,
+                                    const std::vector<const EdgeInformation*>& path,
+                                    const std::vector<LinkSlot>& slots,
+                                    const std::vector<bool>& outcome,
+                                    const PlanningProblem& problem) {
+  std::vector<EdgeInformation> assembled;
+  assembled.reserve(path.size());
+  std::vector<const EdgeInformation*> sampled(path.begin(), path.end());
+  std::vector<std::vector<bool>> succeeded(path.size());
+  for (size_t e = 0; e < path.size(); ++e) {
+    succeeded[e].resize(path[e]->links.size());
+    for (size_t j = 0; j < path[e]->links.size(); ++j) {
+      succeeded[e][j] = path[e]->links[j].link.probability >= 1.0;  // certain links always
+    }
+  }
+  for (size_t i = 0; i < slots.size(); ++i) succeeded[slots[i].edge][slots[i].link] = outcome[i];
+  for (size_t e = 0; e < path.size(); ++e) {
+    if (path[e]->links.empty()) continue;
+    OASIS_ASSIGN_OR_RETURN(EdgeInformation edge, EdgeWithOutcomes(*path[e], succeeded[e], problem));
+    assembled.push_back(std::move(edge));
+    sampled[e] = &assembled.back();
+  }
+  OASIS_ASSIGN_OR_RETURN(const PathUncertainty uncertainty, evaluator.Evaluate(sampled));
+  return uncertainty.uncertainty;
+}
+
+}  // namespace
+
+Status ExpectedUncertaintyOptions::Validate() const {
+  if (max_samples < 1 || max_samples > kMaxSamples) {
+    std::ostringstream message;
+    message << "ExpectedUncertaintyOptions.max_samples must be in [1, " << kMaxSamples
+            << "], got " << max_samples;
+    return InvalidArgumentError(message.str());
+  }
+  return Status::Ok();
+}
+
+StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
+    const PathEvaluator& evaluator, const std::vector<const EdgeInformation*>& path,
+    const PlanningProblem& problem, const ExpectedUncertaintyOptions& options) {
+  OASIS_RETURN_IF_ERROR(options.Validate());
+  std::vector<LinkSlot> slots;
+  for (size_t e = 0; e < path.size(); ++e) {
+    for (size_t j = 0; j < path[e]->links.size(); ++j) {
+      const double p = path[e]->links[j].link.probability;
+      if (p > 0.0 && p < 1.0) slots.push_back({static_cast<int>(e), static_cast<int>(j), p});
+    }
+  }
+  ExpectedUncertaintyResult result;
+  result.uncertain_links = static_cast<int>(slots.size());
+  const int n = result.uncertain_links;
+  std::vector<bool> outcome(n);
+
+  // Exact: every outcome, weighted by its probability.
+  if (n < 31 && (std::int64_t{1} << n) <= options.max_samples) {
+    result.exact = true;
+    for (std::int64_t mask = 0; mask < (std::int64_t{1} << n); ++mask) {
+      double weight = 1.0;
+      for (int i = 0; i < n; ++i) {
+        outcome[i] = (mask >> i) & 1;
+        weight *= outcome[i] ? slots[i].probability : 1.0 - slots[i].probability;
+      }
+      OASIS_ASSIGN_OR_RETURN(const double u,
+                             OutcomeUncertainty(evaluator, path, slots, outcome, problem));
+      result.expected += weight * u;
+      ++result.evaluations;
+    }
+    return result;
+  }
+
+  // Latin hypercube: registration i succeeds in sample s when (π_i(s) + u)/S < P_i.
+  const int samples = options.max_samples;
+  std::mt19937 rng(options.seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<std::vector<int>> strata(n, std::vector<int>(samples));
+  for (std::vector<int>& permutation : strata) {
+    std::iota(permutation.begin(), permutation.end(), 0);
+    std::shuffle(permutation.begin(), permutation.end(), rng);
+  }
+  double sum = 0.0, sum_squares = 0.0;
+  for (int s = 0; s < samples; ++s) {
+    for (int i = 0; i < n; ++i) {
+      outcome[i] = (strata[i][s] + uniform(rng)) / samples < slots[i].probability;
+    }
+    OASIS_ASSIGN_OR_RETURN(const double u,
+                           OutcomeUncertainty(evaluator, path, slots, outcome, problem));
+    sum += u;
+    sum_squares += u * u;
+    ++result.evaluations;
+  }
+  result.expected = sum / samples;
+  const double variance =
+      samples > 1 ? std::max(0.0, (sum_squares - samples * result.expected * result.expected) /
+                                      (samples - 1))
+                  : 0.0;
+  result.standard_error = std::sqrt(variance / samples);
+  return result;
+}
+
+}  // namespace oasis

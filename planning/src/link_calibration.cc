@@ -1,0 +1,127 @@
+#include "oasis/planning/link_calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "isotonic_fit.h"
+
+namespace oasis {
+namespace {
+constexpr int kMaxBins = 1000;
+constexpr double kMaxPriorStrength = 1e9;
+}  // namespace
+
+double ProbabilityBins::Bin::mean_predicted() const {
+  return predictions > 0 ? predicted_sum / predictions : std::nan("");
+}
+
+double ProbabilityBins::Bin::observed() const {
+  return predictions > 0 ? static_cast<double>(successes) / predictions : std::nan("");
+}
+
+ProbabilityBins::ProbabilityBins(int bins) : bins_(bins) {
+  for (int k = 0; k < bins; ++k) {
+    bins_[k].low = static_cast<double>(k) / bins;
+    bins_[k].high = static_cast<double>(k + 1) / bins;
+  }
+}
+
+StatusOr<ProbabilityBins> ProbabilityBins::Create(int bins) {
+  if (bins < 1 || bins > kMaxBins) {
+    return InvalidArgumentError("bins must be in [1, " + std::to_string(kMaxBins) + "], got " +
+                                std::to_string(bins));
+  }
+  return ProbabilityBins(bins);
+}
+
+Status ProbabilityBins::Add(double predicted, bool success) {
+  if (!(predicted >= 0.0 && predicted <= 1.0)) {
+    std::ostringstream message;
+    message << "predicted probability must be in [0, 1], got " << predicted;
+    return InvalidArgumentError(message.str());
+  }
+  const int count = static_cast<int>(bins_.size());
+  Bin& bin = bins_[std::min(static_cast<int>(predicted * count), count - 1)];
+  ++bin.predictions;
+  bin.predicted_sum += predicted;
+  ++predictions_;
+  predicted_sum_ += predicted;
+  if (success) {
+    ++bin.successes;
+    ++successes_;
+  }
+  return Status::Ok();
+}
+
+Status LinkCalibrationOptions::Validate() const {
+  std::ostringstream message;
+  if (bins < 1 || bins > kMaxBins) {
+    message << "LinkCalibrationOptions.bins must be in [1, " << kMaxBins << "], got " << bins;
+  } else if (!(prior_strength > 0.0 && prior_strength <= kMaxPriorStrength)) {
+    message << "LinkCalibrationOptions.prior_strength must be in (0, " << kMaxPriorStrength
+            << "], got " << prior_strength;
+  } else {
+    return Status::Ok();
+  }
+  return InvalidArgumentError(message.str());
+}
+
+LinkCalibration::LinkCalibration() : LinkCalibration(LinkCalibrationOptions{}, ProbabilityBins()) {}
+
+LinkCalibration::LinkCalibration(const LinkCalibrationOptions& options, ProbabilityBins outcomes)
+    : options_(options), outcomes_(std::move(outcomes)) {
+  Fit();
+}
+
+StatusOr<LinkCalibration> LinkCalibration::Create(const LinkCalibrationOptions& options) {
+  OASIS_RETURN_IF_ERROR(options.Validate());
+  OASIS_ASSIGN_OR_RETURN(ProbabilityBins outcomes, ProbabilityBins::Create(options.bins));
+  return LinkCalibration(options, std::move(outcomes));
+}
+
+Status LinkCalibration::Record(double predicted, bool success) {
+  OASIS_RETURN_IF_ERROR(outcomes_.Add(predicted, success));
+  Fit();
+  return Status::Ok();
+}
+
+void LinkCalibration::Fit() {
+  const std::vector<ProbabilityBins::Bin>& bins = outcomes_.bins();
+  const int count = static_cast<int>(bins.size());
+  const double w = options_.prior_strength;
+  knots_.resize(count);
+  values_.resize(count);
+  std::vector<double> weights(count);
+  for (int k = 0; k < count; ++k) {
+    const ProbabilityBins::Bin& bin = bins[k];
+    const double centre = 0.5 * (bin.low + bin.high);
+    weights[k] = bin.predictions + w;
+    knots_[k] = (bin.predicted_sum + w * centre) / weights[k];
+    values_[k] = (bin.successes + w * centre) / weights[k];
+  }
+  std::vector<planning_internal::PooledBlock> blocks;
+  planning_internal::FitNondecreasing(values_.data(), weights.data(), count, 1, &blocks);
+}
+
+double LinkCalibration::Calibrate(double predicted) const {
+  if (std::isnan(predicted)) return predicted;
+  const double p = std::clamp(predicted, 0.0, 1.0);
+  // The pieces of (0, 0), (x_0, y_0), …, (x_B−1, y_B−1), (1, 1); knots lie in their bins, so
+  // they increase.
+  double x_left = 0.0, y_left = 0.0;
+  for (size_t k = 0; k <= knots_.size(); ++k) {
+    const double x_right = k < knots_.size() ? knots_[k] : 1.0;
+    const double y_right = k < knots_.size() ? values_[k] : 1.0;
+    if (p <= x_right) {
+      if (x_right <= x_left) return y_right;
+      return y_left + (y_right - y_left) * (p - x_left) / (x_right - x_left);
+    }
+    x_left = x_right;
+    y_left = y_right;
+  }
+  return 1.0;
+}
+
+}  // namespace oasis
