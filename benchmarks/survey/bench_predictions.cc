@@ -44,7 +44,6 @@ DEFINE_string(json, "", "write the figures here (JSON)");
 namespace oasis::benchmarks {
 namespace {
 
-using survey::PlanningEventRecord;
 using survey::SurveyResult;
 
 int Fail(int code, const Status& status) {
@@ -52,37 +51,11 @@ int Fail(int code, const Status& status) {
   return code;
 }
 
-struct Figures {
-  int events = 0;
-  double median_absolute_error = std::nan("");  // of predicted/actual − 1
-  double median_bias = std::nan("");
-  double expected_registrations = 0.0;
-  int made_registrations = 0;
-};
-
-Figures FiguresOf(const std::vector<const SurveyResult*>& runs) {
-  std::vector<double> absolute, bias;
-  Figures figures;
-  for (const SurveyResult* run : runs) {
-    for (const PlanningEventRecord& event : run->planning_events) {
-      if (!std::isfinite(event.actual_uncertainty) || !(event.actual_length > 0.0)) continue;
-      const double error = event.predicted_uncertainty / event.actual_uncertainty - 1.0;
-      absolute.push_back(std::abs(error));
-      bias.push_back(error);
-      figures.expected_registrations += event.expected_registrations;
-      figures.made_registrations += event.actual_registrations;
-    }
-  }
-  figures.events = static_cast<int>(absolute.size());
-  figures.median_absolute_error = survey::Median(absolute);
-  figures.median_bias = survey::Median(bias);
-  return figures;
-}
-
-void PrintFigures(const char* label, const Figures& f) {
-  std::printf("%-10s %6d %10.3f %+10.3f %10.1f %6d %8.2f\n", label, f.events, f.median_absolute_error,
-              f.median_bias, f.expected_registrations, f.made_registrations,
-              f.made_registrations > 0 ? f.expected_registrations / f.made_registrations : std::nan(""));
+void PrintFigures(const std::string& label, const survey::PredictionErrors& f) {
+  std::printf("%-10s %6d %10.3f %+10.3f %10.1f %6d %8.2f\n", label.c_str(), f.events,
+              f.median_uncertainty_relative_error, f.median_uncertainty_bias, f.expected_registrations,
+              f.actual_registrations,
+              f.actual_registrations > 0 ? f.expected_registrations / f.actual_registrations : std::nan(""));
 }
 
 int Main() {
@@ -129,10 +102,10 @@ int Main() {
               "made", "exp/made");
   double wall = 0.0;
   for (size_t i = 0; i < runs.size(); ++i) {
-    PrintFigures(("seed " + std::to_string((*seeds)[i])).c_str(), FiguresOf({runs[i]}));
+    PrintFigures("seed " + std::to_string((*seeds)[i]), survey::ComputePredictionErrors(*runs[i]));
     wall += runs[i]->wall_seconds;
   }
-  const Figures pooled = FiguresOf(runs);
+  const survey::PredictionErrors pooled = survey::ComputePredictionErrors(runs);
   PrintFigures("all", pooled);
   std::printf("(r = predicted/actual U at the end of each executed event's look-ahead)\n");
 
@@ -165,10 +138,10 @@ int Main() {
     json.BeginObject().Key("scenario").String(scenario->name).Key("imagery").String(imagery->description);
     json.Key("iterations").Int(FLAGS_iterations).Key("budget_ms").Double(FLAGS_budget_ms);
     json.Key("events").Int(pooled.events);
-    json.Key("median_absolute_relative_error").Double(pooled.median_absolute_error);
-    json.Key("median_relative_bias").Double(pooled.median_bias);
+    json.Key("median_uncertainty_relative_error").Double(pooled.median_uncertainty_relative_error);
+    json.Key("median_uncertainty_bias").Double(pooled.median_uncertainty_bias);
     json.Key("expected_registrations").Double(pooled.expected_registrations);
-    json.Key("made_registrations").Int(pooled.made_registrations);
+    json.Key("actual_registrations").Int(pooled.actual_registrations);
     json.Key("largest_reliability_gap").Double(worst);
     json.Key("wall_seconds").Double(wall);
     json.EndObject();

@@ -11,7 +11,7 @@ namespace {
 
 constexpr int kMaxSamples = 1000000;
 
-// Where registration j of edge e sits among the path's uncertain registrations (−1: certain).
+// An uncertain registration of the path: link `link` of edge `edge`, and its P_L.
 struct LinkSlot {
   int edge;
   int link;

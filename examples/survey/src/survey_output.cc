@@ -73,16 +73,22 @@ SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries) {
 }
 
 PredictionErrors ComputePredictionErrors(const SurveyResult& result) {
+  return ComputePredictionErrors(std::vector<const SurveyResult*>{&result});
+}
+
+PredictionErrors ComputePredictionErrors(const std::vector<const SurveyResult*>& runs) {
   std::vector<double> uncertainty, length, bias;
   PredictionErrors errors;
-  for (const PlanningEventRecord& event : result.planning_events) {
-    if (!std::isfinite(event.actual_uncertainty) || !(event.actual_length > 0.0)) continue;
-    const double ratio = event.predicted_uncertainty / event.actual_uncertainty;
-    uncertainty.push_back(std::abs(ratio - 1.0));
-    bias.push_back(ratio - 1.0);
-    length.push_back(std::abs(event.predicted_length - event.actual_length) / event.actual_length);
-    errors.expected_registrations += event.expected_registrations;
-    errors.actual_registrations += event.actual_registrations;
+  for (const SurveyResult* run : runs) {
+    for (const PlanningEventRecord& event : run->planning_events) {
+      if (!std::isfinite(event.actual_uncertainty) || !(event.actual_length > 0.0)) continue;
+      const double ratio = event.predicted_uncertainty / event.actual_uncertainty;
+      uncertainty.push_back(std::abs(ratio - 1.0));
+      bias.push_back(ratio - 1.0);
+      length.push_back(std::abs(event.predicted_length - event.actual_length) / event.actual_length);
+      errors.expected_registrations += event.expected_registrations;
+      errors.actual_registrations += event.actual_registrations;
+    }
   }
   errors.median_uncertainty_relative_error = Median(uncertainty);
   errors.median_length_relative_error = Median(length);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "oasis/examples/json_writer.h"
 #include "oasis/survey/survey_result.h"
@@ -33,6 +34,8 @@ struct PredictionErrors {
   int events = 0;
 };
 PredictionErrors ComputePredictionErrors(const SurveyResult& result);
+// … pooled over the events of several runs.
+PredictionErrors ComputePredictionErrors(const std::vector<const SurveyResult*>& runs);
 
 // summary.json: the summary keys, then scenario, strategy, seed, threshold_m_rad, prediction
 // errors and planning_events (each with its Table 3 statistics, predicted and actual values).
