@@ -60,32 +60,39 @@ std::string SaliencyGpFitSummary::ToString() const {
 
 namespace {
 
-// Search coordinates θ = (log l, log r), r = σn²/σ0, in a box.
-using Theta = std::array<double, 2>;
+// Search coordinates θ = (log l, log r, log l_c), r = σn²/σ0 and l_c = ρ l the support across
+// tracklines, in a box.
+constexpr int kDimensions = 3;
+using Theta = std::array<double, kDimensions>;
 
 struct Evaluation {
   double log_marginal_likelihood = -HUGE_VAL;
   double length_scale = 0.0;
+  double cross_track_length_ratio = 1.0;  // ρ = l_c / l
   double signal_variance = 0.0;
   double noise_variance = 0.0;
 };
 
-// The profiled log marginal likelihood max_σ0 log p(y | l, σ0, r σ0) over the bounds.
+// The profiled log marginal likelihood max_σ0 log p(y | l, ρ, σ0, r σ0) over the bounds. `points`
+// are scaled with ρ = 1; an evaluation at ρ divides their cross-track coordinate by it.
 class ProfiledLikelihood {
  public:
-  // l is searched in [fit.min_length_scale, max_length_scale].
+  // l is searched in [fit.min_length_scale, fit.max_length_scale], l_c in [fit.min_length_scale,
+  // max_cross_track_length].
   ProfiledLikelihood(const std::vector<Eigen::Vector3d>& points, Eigen::VectorXd residual,
                      KernelForm kernel_form, const SaliencyGpFitOptions& fit,
-                     double max_length_scale)
+                     double max_cross_track_length)
       : points_(points),
         residual_(std::move(residual)),
         kernel_form_(kernel_form),
         fit_(fit),
-        max_length_scale_(max_length_scale) {
+        max_cross_track_length_(max_cross_track_length) {
     lower_ = {std::log(fit.min_length_scale),
-              std::log(fit.min_noise_variance / fit.max_signal_variance)};
-    upper_ = {std::log(max_length_scale),
-              std::log(fit.max_noise_variance / fit.min_signal_variance)};
+              std::log(fit.min_noise_variance / fit.max_signal_variance),
+              std::log(fit.min_length_scale)};
+    upper_ = {std::log(fit.max_length_scale),
+              std::log(fit.max_noise_variance / fit.min_signal_variance),
+              std::log(max_cross_track_length)};
   }
 
   const Theta& lower() const { return lower_; }
@@ -93,26 +100,34 @@ class ProfiledLikelihood {
   int num_evaluations() const { return num_evaluations_; }
 
   Theta Clamp(Theta theta) const {
-    for (int d = 0; d < 2; ++d) theta[d] = std::min(std::max(theta[d], lower_[d]), upper_[d]);
+    for (int d = 0; d < kDimensions; ++d) {
+      theta[d] = std::min(std::max(theta[d], lower_[d]), upper_[d]);
+    }
     return theta;
   }
 
   // The profiled maximum at θ (inside the box: Clamp it first).
   StatusOr<Evaluation> Evaluate(const Theta& theta) {
     const double length_scale =
-        std::min(std::max(std::exp(theta[0]), fit_.min_length_scale), max_length_scale_);
-    return Evaluate(length_scale, std::exp(theta[1]), /*signal_variance=*/0.0);
+        std::min(std::max(std::exp(theta[0]), fit_.min_length_scale), fit_.max_length_scale);
+    const double cross_track_length =
+        std::min(std::max(std::exp(theta[2]), fit_.min_length_scale), max_cross_track_length_);
+    return Evaluate(length_scale, cross_track_length / length_scale, std::exp(theta[1]),
+                    /*signal_variance=*/0.0);
   }
 
-  // log p at l, r and σ0 = signal_variance, or at the best σ0 within the bounds if that is 0.
+  // log p at l, ρ, r and σ0 = signal_variance, or at the best σ0 within the bounds if that is 0.
   // An indefinite C (possible with KernelForm::kIsotropic) gives log p = −∞, not an error.
-  StatusOr<Evaluation> Evaluate(double length_scale, double ratio, double signal_variance) {
+  StatusOr<Evaluation> Evaluate(double length_scale, double cross_track_length_ratio, double ratio,
+                                double signal_variance) {
     ++num_evaluations_;
     Evaluation evaluation;
-    const NeighbourGrid grid(points_, length_scale);
+    std::vector<Eigen::Vector3d> points = points_;
+    for (Eigen::Vector3d& u : points) u.y() /= cross_track_length_ratio;
+    const NeighbourGrid grid(points, length_scale);
     bool not_positive_definite = false;
     StatusOr<std::unique_ptr<CovarianceFactor>> factor = CovarianceFactor::Create(
-        points_, grid, Kernel{kernel_form_, length_scale, 1.0}, ratio, &not_positive_definite);
+        points, grid, Kernel{kernel_form_, length_scale, 1.0}, ratio, &not_positive_definite);
     if (not_positive_definite) return evaluation;
     if (!factor.ok()) return factor.status();
     Eigen::VectorXd solution;
@@ -127,6 +142,7 @@ class ProfiledLikelihood {
       signal_variance = std::min(std::max(q / n, low), high);
     }
     evaluation.length_scale = length_scale;
+    evaluation.cross_track_length_ratio = cross_track_length_ratio;
     evaluation.signal_variance = signal_variance;
     evaluation.noise_variance = ratio * signal_variance;
     if (profiled) {  // rounding must not leave the bounds
@@ -144,7 +160,7 @@ class ProfiledLikelihood {
   const Eigen::VectorXd residual_;
   const KernelForm kernel_form_;
   const SaliencyGpFitOptions& fit_;
-  const double max_length_scale_;
+  const double max_cross_track_length_;
   Theta lower_, upper_;
   int num_evaluations_ = 0;
 };
@@ -157,7 +173,9 @@ StatusOr<SaliencyGpOptions> FitSaliencyGpHyperparameters(
     SaliencyGpFitSummary* summary) {
   OASIS_RETURN_IF_ERROR(fit.Validate());
   OASIS_RETURN_IF_ERROR(start.Validate());
-  const SurveyMetric metric(start);
+  SaliencyGpOptions isotropic = start;  // the points are scaled with ρ = 1
+  isotropic.cross_track_length_ratio = 1.0;
+  const SurveyMetric metric(isotropic);
   OASIS_ASSIGN_OR_RETURN(
       const std::vector<Eigen::Vector3d> points,
       saliency_internal::ScaleTrainingData(
@@ -168,21 +186,22 @@ StatusOr<SaliencyGpOptions> FitSaliencyGpHyperparameters(
   Eigen::VectorXd residual(n);
   for (int i = 0; i < n; ++i) residual[i] = saliency[i] - prior_mean;
 
-  double max_length_scale = fit.max_length_scale;
+  double max_cross_track_length = fit.max_length_scale;
   if (fit.cap_length_scale_by_cross_track_span) {
     double low = points[0].y(), high = points[0].y();
     for (const Eigen::Vector3d& u : points) {
       low = std::min(low, u.y());
       high = std::max(high, u.y());
     }
-    max_length_scale = std::clamp(2.0 + (high - low), fit.min_length_scale, fit.max_length_scale);
+    max_cross_track_length =
+        std::clamp(2.0 + (high - low), fit.min_length_scale, fit.max_length_scale);
   }
   ProfiledLikelihood objective(points, std::move(residual), start.kernel_form, fit,
-                               max_length_scale);
+                               max_cross_track_length);
   OASIS_ASSIGN_OR_RETURN(
       const Evaluation start_evaluation,
-      objective.Evaluate(start.length_scale, start.noise_variance / start.signal_variance,
-                         start.signal_variance));
+      objective.Evaluate(start.length_scale, start.cross_track_length_ratio,
+                         start.noise_variance / start.signal_variance, start.signal_variance));
   Evaluation best;
   const auto consider = [&](const Theta& theta) -> StatusOr<double> {
     OASIS_ASSIGN_OR_RETURN(const Evaluation evaluation, objective.Evaluate(theta));
@@ -192,29 +211,34 @@ StatusOr<SaliencyGpOptions> FitSaliencyGpHyperparameters(
 
   // The start, clamped, then the grid. A dimension with equal bounds has one grid point.
   const Theta start_theta = objective.Clamp(
-      {std::log(start.length_scale), std::log(start.noise_variance / start.signal_variance)});
+      {std::log(start.length_scale), std::log(start.noise_variance / start.signal_variance),
+       std::log(start.cross_track_length_ratio * start.length_scale)});
   OASIS_ASSIGN_OR_RETURN(double start_cost, consider(start_theta));
   std::vector<int> free_dimensions;
-  Theta step{0.0, 0.0};
-  for (int d = 0; d < 2; ++d) {
+  Theta step{0.0, 0.0, 0.0};
+  for (int d = 0; d < kDimensions; ++d) {
     const double range = objective.upper()[d] - objective.lower()[d];
     if (range > 0.0) {
       free_dimensions.push_back(d);
       step[d] = range / (fit.grid_size - 1);
     }
   }
-  const int count_l = step[0] > 0.0 ? fit.grid_size : 1;
-  const int count_r = step[1] > 0.0 ? fit.grid_size : 1;
+  // The grid, all dimensions at once (a fixed one has a single point).
+  std::array<int, kDimensions> count;
+  for (int d = 0; d < kDimensions; ++d) count[d] = step[d] > 0.0 ? fit.grid_size : 1;
   Theta best_theta = start_theta;
   double best_cost = start_cost;
-  for (int i = 0; i < count_l; ++i) {
-    for (int j = 0; j < count_r; ++j) {
-      const Theta theta =
-          objective.Clamp({objective.lower()[0] + i * step[0], objective.lower()[1] + j * step[1]});
-      OASIS_ASSIGN_OR_RETURN(const double cost, consider(theta));
-      if (cost < best_cost) {
-        best_cost = cost;
-        best_theta = theta;
+  for (int i = 0; i < count[0]; ++i) {
+    for (int j = 0; j < count[1]; ++j) {
+      for (int k = 0; k < count[2]; ++k) {
+        const Theta theta = objective.Clamp({objective.lower()[0] + i * step[0],
+                                             objective.lower()[1] + j * step[1],
+                                             objective.lower()[2] + k * step[2]});
+        OASIS_ASSIGN_OR_RETURN(const double cost, consider(theta));
+        if (cost < best_cost) {
+          best_cost = cost;
+          best_theta = theta;
+        }
       }
     }
   }
@@ -302,6 +326,7 @@ StatusOr<SaliencyGpOptions> FitSaliencyGpHyperparameters(
   }
   SaliencyGpOptions result = start;
   result.length_scale = best.length_scale;
+  result.cross_track_length_ratio = best.cross_track_length_ratio;
   result.signal_variance = best.signal_variance;
   result.noise_variance = best.noise_variance;
   if (summary != nullptr) {

@@ -59,7 +59,8 @@ Status SaliencyGpOptions::Validate() const {
   if (!positive("length_scale", length_scale) || !positive("signal_variance", signal_variance) ||
       !positive("noise_variance", noise_variance) ||
       !positive("keyframe_spacing", keyframe_spacing) ||
-      !positive("trackline_spacing", trackline_spacing)) {
+      !positive("trackline_spacing", trackline_spacing) ||
+      !positive("cross_track_length_ratio", cross_track_length_ratio)) {
     return InvalidArgumentError(message.str());
   }
   if (kernel_form != KernelForm::kIsotropic && kernel_form != KernelForm::kProduct) {
@@ -100,7 +101,9 @@ SurveyMetric::SurveyMetric(const SaliencyGpOptions& options) : origin_(options.s
     R_w_s_.col(1) = Eigen::Vector3d(-s, c, 0.0);
     R_w_s_.col(2) = Eigen::Vector3d::UnitZ();
   }
-  const Eigen::Vector3d scale(1.0 / options.keyframe_spacing, 1.0 / options.trackline_spacing, 1.0);
+  const Eigen::Vector3d scale(1.0 / options.keyframe_spacing,
+                              1.0 / (options.cross_track_length_ratio * options.trackline_spacing),
+                              1.0);
   scaled_from_world_ = scale.asDiagonal() * R_w_s_.transpose();
 }
 

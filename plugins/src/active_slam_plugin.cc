@@ -198,6 +198,9 @@ Status ActiveSlamPlugin::RecordRegistrationAttempt(const RegistrationAttempt& at
   OASIS_RETURN_IF_ERROR(
       link_model_->RecordAttempt(attempt.target_saliency, attempt.virtual_saliency, attempt.success));
   if (std::isnan(predicted)) return Status::Ok();
+  VLOG(2) << "active_slam: attempt S_t " << attempt.target_saliency << " S_v "
+          << attempt.virtual_saliency << " P_L " << predicted << " calibrated "
+          << link_calibration_->Calibrate(predicted) << " success " << attempt.success;
   OASIS_RETURN_IF_ERROR(
       link_reliability_.Add(link_calibration_->Calibrate(predicted), attempt.success));
   return link_calibration_->Record(predicted, attempt.success);

@@ -737,7 +737,9 @@ TEST(SaliencyGpFit, OneHomogeneousTracklineLeavesTheNextOneUncertain) {
   StatusOr<SaliencyGpOptions> fitted =
       FitSaliencyGpHyperparameters(options, positions, saliency, SaliencyGpFitOptions{});
   ASSERT_TRUE(fitted.ok()) << fitted.status().ToString();
-  EXPECT_LE(fitted->length_scale, 2.0 + 1e-12);  // one trackline: span 0, cap 2
+  // One trackline: span 0, so the support across tracklines is capped at 2 trackline spacings
+  // (along the trackline l is free).
+  EXPECT_LE(fitted->length_scale * fitted->cross_track_length_ratio, 2.0 + 1e-9);
   EXPECT_GE(fitted->signal_variance, 0.1);
   const SaliencyGp gp = TrainOrDie(*fitted, positions, saliency);
   const SurveyMetric metric(*fitted);
@@ -755,6 +757,45 @@ TEST(SaliencyGpFit, OneHomogeneousTracklineLeavesTheNextOneUncertain) {
   ASSERT_TRUE(on_it.ok());
   EXPECT_NEAR(on_it->mean, 0.85, 0.05);
   EXPECT_LT(on_it->variance, 0.03);
+}
+
+// Bands along the tracklines (every other trackline salient): saliency stays alike far along a
+// trackline and changes from one trackline to the next, so the fitted support across tracklines
+// is much shorter than along them, and a trackline between two salient ones is not predicted
+// salient.
+TEST(SaliencyGpFit, BandsAlongTheTracklinesGiveAShortCrossTrackSupport) {
+  SaliencyGpOptions options;
+  options.keyframe_spacing = 0.5;
+  options.trackline_spacing = 0.6;
+  const std::vector<Eigen::Vector3d> positions = Lawnmower(options, 6, 24);
+  const SurveyMetric metric(options);
+  std::mt19937 rng(8);
+  std::normal_distribution<double> noise(0.0, 0.03);
+  std::vector<double> saliency;
+  for (const Eigen::Vector3d& p : positions) {
+    const int line = static_cast<int>(std::lround(metric.ToSurveyFrame(p).y() / options.trackline_spacing));
+    saliency.push_back(std::clamp((line % 2 == 0 ? 0.8 : 0.1) + noise(rng), 0.0, 1.0));
+  }
+  StatusOr<SaliencyGpOptions> fitted =
+      FitSaliencyGpHyperparameters(options, positions, saliency, SaliencyGpFitOptions{});
+  ASSERT_TRUE(fitted.ok()) << fitted.status().ToString();
+  EXPECT_LT(fitted->cross_track_length_ratio, 0.5) << "l " << fitted->length_scale;
+  EXPECT_LE(fitted->length_scale * fitted->cross_track_length_ratio, 2.0);
+  // Trained on the tracklines other than 3 (non-salient, between two salient ones): predicted low.
+  std::vector<Eigen::Vector3d> held_positions;
+  std::vector<double> held_saliency;
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const int line = static_cast<int>(std::lround(metric.ToSurveyFrame(positions[i]).y() / options.trackline_spacing));
+    if (line == 3) continue;
+    held_positions.push_back(positions[i]);
+    held_saliency.push_back(saliency[i]);
+  }
+  const SaliencyGp gp = TrainOrDie(*fitted, held_positions, held_saliency);
+  const Eigen::Vector3d on_line_3 =
+      metric.rotation_world_survey() * Eigen::Vector3d(6.0, 3 * options.trackline_spacing, -5.0);
+  StatusOr<SaliencyPrediction> prediction = gp.Predict(on_line_3);
+  ASSERT_TRUE(prediction.ok());
+  EXPECT_LT(prediction->mean, 0.5);
 }
 
 TEST(SaliencyGpFit, IsDeterministic) {

@@ -152,7 +152,7 @@ Status WriteSurveyPictures(const SurveyResult& result, const World& world, const
       (enough ? observed : sparse_observed).push_back(bin.observed());
     }
     figure.AddLine("bins with >= 20 attempts", predicted, observed, plot::kBlue, 2);
-    figure.AddPoints("bins with >= 20 attempts", predicted, observed, plot::kBlue, 5);
+    figure.AddPoints("", predicted, observed, plot::kBlue, 5);
     figure.AddPoints("bins with fewer", sparse_predicted, sparse_observed, plot::kOrange, 3);
     OASIS_RETURN_IF_ERROR(figure.WritePng(In(directory, "link_reliability.png")));
   }

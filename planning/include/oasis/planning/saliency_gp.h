@@ -6,10 +6,12 @@
 // function of Melkumyan & Ramos (2009),
 //
 //   k(X, X') = σ0 · [ (2 + cos(2π d/l))/3 · (1 − d/l) + sin(2π d/l)/(2π) ]   if d < l, else 0,
-//   d = sqrt((s − s')ᵀ W (s − s')),   W = diag(1/Δd², 1/Δh², 1),
+//   d = sqrt((s − s')ᵀ W (s − s')),   W = diag(1/Δd², 1/(ρ Δh)², 1),
 //
 // where s = R_w_sᵀ (X − o) are the coordinates in the survey frame (x along-track, y
-// cross-track; see SurveyMetric). k is exactly zero beyond d = l and, with its first derivative,
+// cross-track; see SurveyMetric) and ρ (cross_track_length_ratio, our addition; METHOD's ρ = 1)
+// makes the support across tracklines ρ l trackline spacings where it is l keyframe spacings
+// along them. k is exactly zero beyond d = l and, with its first derivative,
 // continuous at d = l. That isotropic form is METHOD's and the authors'; it is positive
 // semi-definite only in 1-D (see KernelForm), so the separable form of the same paper is offered
 // too. With C = K + σn² I over n training points,
@@ -104,6 +106,11 @@ struct SaliencyGpOptions {
   // survey coordinates (along-track in keyframe spacings, cross-track in trackline spacings,
   // the third axis in metres). Default 10 (the authors' code), range (0, ∞).
   double length_scale = 10.0;
+  // ρ: the kernel's support across tracklines is ρ·l trackline spacings, along them l keyframe
+  // spacings (the scaled cross-track coordinate is divided by ρ, see SurveyMetric). Saliency
+  // often stays alike much farther along a trackline than across tracklines (a band along the
+  // survey), which one isotropic l cannot say. Default 1, range (0, ∞); fitted with l.
+  double cross_track_length_ratio = 1.0;
   // Signal variance σ0 = k(X, X), the prior variance of f. Default 10 (the authors' code),
   // range (0, ∞).
   double signal_variance = 10.0;
@@ -144,8 +151,8 @@ struct SaliencyGpOptions {
 };
 
 // Maps world positions into the W^½-scaled survey frame, where the kernel's d is the Euclidean
-// distance: u = diag(1/Δd, 1/Δh, 1) R_w_sᵀ (X − o). Only the options' frame and spacing fields
-// are used.
+// distance: u = diag(1/Δd, 1/(ρ Δh), 1) R_w_sᵀ (X − o). Only the options' frame, spacing and ρ
+// (cross_track_length_ratio) fields are used.
 class SurveyMetric {
  public:
   explicit SurveyMetric(const SaliencyGpOptions& options);
@@ -154,14 +161,14 @@ class SurveyMetric {
   const Eigen::Matrix3d& rotation_world_survey() const { return R_w_s_; }
   // s = R_w_sᵀ (X − o), metres.
   Eigen::Vector3d ToSurveyFrame(const Eigen::Vector3d& position) const;
-  // u = diag(1/Δd, 1/Δh, 1) s.
+  // u = diag(1/Δd, 1/(ρ Δh), 1) s.
   Eigen::Vector3d ToScaled(const Eigen::Vector3d& position) const;
   // The kernel's d between two world positions.
   double Distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
  private:
   Eigen::Matrix3d R_w_s_;
-  Eigen::Matrix3d scaled_from_world_;  // diag(1/Δd, 1/Δh, 1) R_w_sᵀ
+  Eigen::Matrix3d scaled_from_world_;  // diag(1/Δd, 1/(ρ Δh), 1) R_w_sᵀ
   Eigen::Vector3d origin_;
 };
 

@@ -1,5 +1,8 @@
-// Fitting SaliencyGp's hyper-parameters (l, σ0, σn²) by maximizing the log marginal likelihood
-// log p(y | l, σ0, σn²) of the training data (docs/METHOD.md §3), within bounds.
+// Fitting SaliencyGp's hyper-parameters (l, ρ, σ0, σn²) by maximizing the log marginal
+// likelihood log p(y | l, ρ, σ0, σn²) of the training data (docs/METHOD.md §3), within bounds;
+// ρ (cross_track_length_ratio) makes the support across tracklines ρ l, so that saliency may stay
+// alike along a trackline farther than across tracklines (our addition: METHOD's kernel is
+// isotropic in the W-scaled frame).
 //
 // The overall scale is profiled out exactly: with C = σ0 (K₁ + r I), K₁ the kernel matrix for
 // σ0 = 1, r = σn²/σ0 and ỹ = y − m 1,
@@ -7,19 +10,20 @@
 //   log p = −q/(2σ0) − ½ log det(K₁ + r I) − (n/2) log σ0 − (n/2) log 2π,   q = ỹᵀ (K₁ + r I)⁻¹ ỹ,
 //
 // which is concave in log σ0 with its maximum at σ0 = q/n, clamped to the σ0 and σn² bounds. So
-// each evaluation (one sparse factorization) optimizes σ0 for a pair (l, r), and the search is
-// 2-D: a grid in (log l, log r), then a bounded Nelder–Mead refinement from the best grid point.
-// The starting hyper-parameters (clamped to the bounds) are evaluated too, so the result's log
-// marginal likelihood is never below theirs. With KernelForm::kIsotropic, hyper-parameters whose
-// C is not positive definite (small σn²/σ0, see KernelForm) count as log p = −∞ and are passed
-// over. Deterministic: no random numbers, and the same inputs give bit-identical results. The
-// prior mean (kConstant or kTrainingMean) does not depend on the hyper-parameters and is kept,
-// as are the survey frame, spacings and kernel form.
+// each evaluation (one sparse factorization) optimizes σ0 for (l, r, ρ l), and the search is
+// 3-D: a grid in (log l, log r, log ρl), then a bounded Nelder–Mead refinement from the best grid
+// point. The starting hyper-parameters (clamped to the bounds) are evaluated too, so the result's
+// log marginal likelihood is never below theirs. With KernelForm::kIsotropic, hyper-parameters
+// whose C is not positive definite (small σn²/σ0, see KernelForm) count as log p = −∞ and are
+// passed over. Deterministic: no random numbers, and the same inputs give bit-identical results.
+// The prior mean (kConstant or kTrainingMean) does not depend on the hyper-parameters and is
+// kept, as are the survey frame, spacings and kernel form.
 //
 // Cost: each evaluation assembles and factorizes C, and with ~π l² neighbours per point on a
 // lawnmower survey a large l makes C dense: on 2,000 points one evaluation takes ~0.01 s at l = 1,
-// ~0.1 s at l = 10 and ~0.5 s at l = 20, and a fit with the default options ~11 s (~110
-// evaluations). Fit on a subset or with fewer grid points when that matters.
+// ~0.1 s at l = 10 and ~0.5 s at l = 20; a fit with the default options makes up to 186
+// evaluations (125 on the grid, the start, 60 refining). Fit on a subset or with fewer grid points
+// when that matters.
 #pragma once
 
 #include <string>
@@ -37,9 +41,9 @@ struct SaliencyGpFitOptions {
   // [1, 20]; 0 < min ≤ max, finite.
   double min_length_scale = 1.0;
   double max_length_scale = 20.0;
-  // Whether l is also capped at the training data's extent across the tracklines plus two
-  // trackline spacings (2 + the span of the scaled cross-track coordinate), but not below
-  // min_length_scale. Default true (our choice): one trackline says nothing about how far
+  // The support across tracklines, ρ l (in trackline spacings), is searched within the length
+  // scale bounds, and, when this is on, also capped at the training data's extent across the
+  // tracklines plus two trackline spacings, but not below min_length_scale. Default true (our choice): one trackline says nothing about how far
   // saliency stays alike across tracklines, and a long l fitted to one homogeneous trackline
   // made the next trackline look as salient as it, with near-zero variance. With the cap, the
   // trackline next to a single surveyed one keeps correlation 0.17 with it (the profile at d/l =
@@ -55,9 +59,9 @@ struct SaliencyGpFitOptions {
   // Bounds on the noise variance σn². Defaults [1e-4, 10]; 0 < min ≤ max, finite.
   double min_noise_variance = 1e-4;
   double max_noise_variance = 10.0;
-  // Grid points per searched dimension (log l and log σn²/σ0), end points included. Default 7,
-  // range [2, 50] (a dimension whose bounds coincide has one point).
-  int grid_size = 7;
+  // Grid points per searched dimension (log l, log σn²/σ0 and log ρl), end points included.
+  // Default 5, range [2, 50] (a dimension whose bounds coincide has one point).
+  int grid_size = 5;
   // Most log-likelihood evaluations of the Nelder–Mead refinement. Default 60, range [0, 10000].
   int max_refinement_evaluations = 60;
   // The refinement stops when the simplex spans less than this in every log parameter.
