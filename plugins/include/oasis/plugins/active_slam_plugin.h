@@ -18,7 +18,8 @@
 //   survey:  keyframe_spacing (Δd: the GP's along-track unit and the odometry step) [0.5]
 //   planner: alpha [0.9], threshold (U_upper) [0.01], d_upper [40], beta [20], max_edge [2],
 //            near_radius [3], spacing (Δd) [0.5], links (n_plink) [2], min_link_probability [0.1],
-//            seed [1]
+//            expected_uncertainty_samples (E[U] over registration outcomes; 0: the P_L-weighted
+//            U, docs/predictions.md) [64], seed [1]
 //   budget:  budget_ms [1000] (0: none), iterations [0] (0: none) — at least one must be set
 //   GP:      trackline_spacing (Δh) [2], survey_heading (rad) [0],
 //            survey_plane (horizontal: seafloor | vertical: hull, horizontal tracklines |
