@@ -1,7 +1,8 @@
 // bench_predictions: do the proposed planner's predictions come true? Runs the proposed strategy
 // with a deterministic budget and compares, over the planning events whose look-ahead end was
 // reached ("executed"), the predicted U (E[U] over the registrations' outcomes) with the U the
-// vehicle then had, and the expected registrations (Σ P_L) with the loop closures made; and,
+// vehicle then had, and the expected registrations (Σ P_L) with the loop closures made (all, and
+// those with keyframes the map had at the event: the planner predicts only those); and,
 // over every registration attempt, the predicted P_L (binned) against the observed frequency.
 //
 //   bench_predictions [--scenario=basin-band | --scenario_file=F] [--seeds=1,2,3]
@@ -51,11 +52,13 @@ int Fail(int code, const Status& status) {
   return code;
 }
 
+double Ratio(double a, int b) { return b > 0 ? a / b : std::nan(""); }
+
 void PrintFigures(const std::string& label, const survey::PredictionErrors& f) {
-  std::printf("%-10s %6d %10.3f %+10.3f %10.1f %6d %8.2f\n", label.c_str(), f.events,
+  std::printf("%-10s %6d %10.3f %+10.3f %10.1f %6d %8.2f %6d %8.2f\n", label.c_str(), f.events,
               f.median_uncertainty_relative_error, f.median_uncertainty_bias, f.expected_registrations,
-              f.actual_registrations,
-              f.actual_registrations > 0 ? f.expected_registrations / f.actual_registrations : std::nan(""));
+              f.actual_registrations, Ratio(f.expected_registrations, f.actual_registrations),
+              f.actual_registrations_to_map, Ratio(f.expected_registrations, f.actual_registrations_to_map));
 }
 
 int Main() {
@@ -98,8 +101,8 @@ int Main() {
   }
   std::printf("%s (%s), proposed, %d iterations per event, budget %g ms\n", scenario->name.c_str(),
               imagery->description.c_str(), FLAGS_iterations, FLAGS_budget_ms);
-  std::printf("%-10s %6s %10s %10s %10s %6s %8s\n", "seed", "events", "med|r-1|", "med(r-1)", "expected",
-              "made", "exp/made");
+  std::printf("%-10s %6s %10s %10s %10s %6s %8s %6s %8s\n", "seed", "events", "med|r-1|", "med(r-1)",
+              "expected", "made", "exp/made", "to_map", "exp/map");
   double wall = 0.0;
   for (size_t i = 0; i < runs.size(); ++i) {
     PrintFigures("seed " + std::to_string((*seeds)[i]), survey::ComputePredictionErrors(*runs[i]));
@@ -107,7 +110,8 @@ int Main() {
   }
   const survey::PredictionErrors pooled = survey::ComputePredictionErrors(runs);
   PrintFigures("all", pooled);
-  std::printf("(r = predicted/actual U at the end of each executed event's look-ahead)\n");
+  std::printf("(r = predicted/actual U at the end of each executed event's look-ahead; to_map: the loop "
+              "closures made with keyframes the map had at the event, which the planner predicts)\n");
 
   // The reliability diagram pooled over the seeds.
   std::vector<ProbabilityBins::Bin> bins = runs.front()->link_reliability;
@@ -142,6 +146,7 @@ int Main() {
     json.Key("median_uncertainty_bias").Double(pooled.median_uncertainty_bias);
     json.Key("expected_registrations").Double(pooled.expected_registrations);
     json.Key("actual_registrations").Int(pooled.actual_registrations);
+    json.Key("actual_registrations_to_map").Int(pooled.actual_registrations_to_map);
     json.Key("largest_reliability_gap").Double(worst);
     json.Key("wall_seconds").Double(wall);
     json.EndObject();

@@ -88,6 +88,7 @@ PredictionErrors ComputePredictionErrors(const std::vector<const SurveyResult*>&
       length.push_back(std::abs(event.predicted_length - event.actual_length) / event.actual_length);
       errors.expected_registrations += event.expected_registrations;
       errors.actual_registrations += event.actual_registrations;
+      errors.actual_registrations_to_map += event.actual_registrations_to_map;
     }
   }
   errors.median_uncertainty_relative_error = Median(uncertainty);
@@ -116,6 +117,7 @@ std::string SummaryJson(const SurveyResult& result) {
   json.Key("median_uncertainty_bias").Double(errors.median_uncertainty_bias);
   json.Key("expected_registrations").Double(errors.expected_registrations);
   json.Key("actual_registrations").Int(errors.actual_registrations);
+  json.Key("actual_registrations_to_map").Int(errors.actual_registrations_to_map);
   json.EndObject();
   // Every registration attempt's predicted P_L (as the planner would have used it then), binned,
   // against the observed frequency of loop closures: the reliability diagram.
@@ -148,6 +150,7 @@ std::string SummaryJson(const SurveyResult& result) {
     json.Key("actual_uncertainty").Double(e.actual_uncertainty);
     json.Key("actual_length_m").Double(e.actual_length);
     json.Key("actual_registrations").Int(e.actual_registrations);
+    json.Key("actual_registrations_to_map").Int(e.actual_registrations_to_map);
     json.Key("superseded").Bool(e.superseded);
     json.EndObject();
   }

@@ -32,6 +32,7 @@ struct PendingEvent {
   double policy_end = 0.0;   // arc length of the last look-ahead pose
   double path_at_event = 0.0;
   int closures_at_event = 0;
+  int closures_to_map = 0;   // since the event, with keyframes the map had at the event
 };
 
 }  // namespace
@@ -322,6 +323,9 @@ Status SurveySimulator::Impl::AttemptRegistrations(NodeId id, double true_salien
     if (!added) continue;
     closed = true;
     ++closures_;
+    for (PendingEvent& pending : pending_) {
+      if (target <= result_.planning_events[pending.index].keyframe) ++pending.closures_to_map;
+    }
   }
   if (closed) OASIS_RETURN_IF_ERROR(slam_.Optimize());
   return Status::Ok();
@@ -490,6 +494,7 @@ void SurveySimulator::Impl::ResolvePendingEvents() {
     event.actual_uncertainty = result_.keyframes.back().uncertainty;
     event.actual_length = path_length_ - it->path_at_event;
     event.actual_registrations = closures_ - it->closures_at_event;
+    event.actual_registrations_to_map = it->closures_to_map;
     it = pending_.erase(it);
   }
 }

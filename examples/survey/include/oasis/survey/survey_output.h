@@ -24,13 +24,15 @@ SurveySummary MedianSummary(const std::vector<SurveySummary>& summaries);
 // How the resolved planning events' predictions (those whose look-ahead end was reached) came
 // true: the medians of |predicted − actual| / actual of U and of length (the paper's Fig. 17 as
 // two numbers) and of predicted/actual − 1 of U (its bias; NaN when no event resolved), and the
-// expected registrations (Σ P_L) beside the loop closures made, summed over those events.
+// expected registrations (Σ P_L) beside the loop closures made (all, and those with keyframes
+// the map had at the event), summed over those events.
 struct PredictionErrors {
   double median_uncertainty_relative_error = 0.0;
   double median_length_relative_error = 0.0;
   double median_uncertainty_bias = 0.0;
   double expected_registrations = 0.0;
   int actual_registrations = 0;
+  int actual_registrations_to_map = 0;  // with keyframes the map had at each event
   int events = 0;
 };
 PredictionErrors ComputePredictionErrors(const SurveyResult& result);

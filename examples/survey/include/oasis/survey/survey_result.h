@@ -98,6 +98,10 @@ struct PlanningEventRecord {
   double actual_uncertainty = 0.0;
   double actual_length = 0.0;
   int actual_registrations = 0;      // loop closures made on the way
+  // … of them with keyframes the map had at the event: those the planner predicts (METHOD §5
+  // links virtual poses to SLAM poses only; on an out-and-back revisit the way back also closes
+  // loops with the keyframes of the way out).
+  int actual_registrations_to_map = 0;
   bool superseded = false;
 };
 
