@@ -202,7 +202,11 @@ StatusOr<TwoViewRegistration> RegisterFeatures(const ImageFeatures& a, const Ima
           close_b.push_back(points_b[k]);
         }
       }
-      if (static_cast<int>(close_a.size()) >= options.min_inliers) H = cv::findHomography(close_a, close_b, 0);
+      // The refit can fail (an empty matrix, e.g. for nearly collinear inliers): keep RANSAC's H.
+      if (static_cast<int>(close_a.size()) >= options.min_inliers) {
+        const cv::Mat refit = cv::findHomography(close_a, close_b, 0);
+        if (!refit.empty()) H = refit;
+      }
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) result.homography(r, c) = H.at<double>(r, c);
       }
