@@ -7,7 +7,9 @@
 //     C(P) = α U(P)/U_upper + (1 − α) d(P)/d_upper.
 // Selection is two-step and opportunistic: among the candidates that end at the last look-ahead
 // pose, take the lowest cost (preferring U ≤ U_upper); revisit only if that beats continuing to
-// explore along the look-ahead chain.
+// explore along the look-ahead chain. The search scores U of the P_L-weighted information; step 2
+// and the predicted U use the expected U over the registrations' outcomes of the two paths it
+// compares (expected_uncertainty_samples; docs/predictions.md §3).
 //
 // Contract (OMPL's): Setup(problem), then Solve(termination) — anytime; a time budget that runs
 // out gives the best plan so far with status kTimeout. The time budget and the stop flag are
