@@ -117,9 +117,7 @@ int Main() {
   std::vector<ProbabilityBins::Bin> bins = runs.front()->link_reliability;
   for (size_t i = 1; i < runs.size(); ++i) {
     for (size_t k = 0; k < bins.size() && k < runs[i]->link_reliability.size(); ++k) {
-      bins[k].predictions += runs[i]->link_reliability[k].predictions;
-      bins[k].successes += runs[i]->link_reliability[k].successes;
-      bins[k].predicted_sum += runs[i]->link_reliability[k].predicted_sum;
+      bins[k] += runs[i]->link_reliability[k];
     }
   }
   std::printf("\nreliability (all attempts, all seeds)\n%-12s %9s %10s %9s %8s\n", "P_L bin", "attempts",

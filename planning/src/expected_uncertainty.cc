@@ -100,7 +100,7 @@ StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
     std::iota(permutation.begin(), permutation.end(), 0);
     std::shuffle(permutation.begin(), permutation.end(), rng);
   }
-  double sum = 0.0, sum_squares = 0.0;
+  double sum = 0.0;
   for (int s = 0; s < samples; ++s) {
     for (int i = 0; i < n; ++i) {
       outcome[i] = (strata[i][s] + uniform(rng)) / samples < slots[i].probability;
@@ -108,15 +108,9 @@ StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
     OASIS_ASSIGN_OR_RETURN(const double u,
                            OutcomeUncertainty(evaluator, path, slots, outcome, problem));
     sum += u;
-    sum_squares += u * u;
     ++result.evaluations;
   }
   result.expected = sum / samples;
-  const double variance =
-      samples > 1 ? std::max(0.0, (sum_squares - samples * result.expected * result.expected) /
-                                      (samples - 1))
-                  : 0.0;
-  result.standard_error = std::sqrt(variance / samples);
   return result;
 }
 

@@ -191,8 +191,8 @@ Status ActiveSlamPlugin::RecordRegistrationAttempt(double target_saliency,
 Status ActiveSlamPlugin::RecordRegistrationAttempt(const RegistrationAttempt& attempt) {
   // The prediction first, from the models as they stand before this outcome.
   double predicted = std::nan("");
-  if (saliency_ != nullptr && attempt.position.allFinite() && attempt.target_saliency >= 0.0 &&
-      attempt.target_saliency <= 1.0) {
+  // (A saliency out of range is refused by RecordAttempt below, before anything is recorded.)
+  if (saliency_ != nullptr && attempt.position.allFinite()) {
     OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction at, saliency_->Predict(attempt.position));
     OASIS_ASSIGN_OR_RETURN(predicted, link_model_->LinkProbability(attempt.target_saliency,
                                                                    at.mean, at.variance));

@@ -82,6 +82,11 @@ TEST(ProbabilityBinsTest, TalliesPerBin) {
   EXPECT_TRUE(std::isnan(bins->bins()[1].observed()));
   EXPECT_EQ(bins->predictions(), 3);
   EXPECT_FALSE(ProbabilityBins::Create(0).ok());
+  ProbabilityBins::Bin pooled = bins->bins()[0];
+  pooled += bins->bins()[0];
+  EXPECT_EQ(pooled.predictions, 4);
+  EXPECT_EQ(pooled.successes, 2);
+  EXPECT_NEAR(pooled.mean_predicted(), 0.15, 1e-15);
 }
 
 }  // namespace

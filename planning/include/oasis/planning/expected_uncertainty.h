@@ -41,8 +41,6 @@ struct ExpectedUncertaintyOptions {
 
 struct ExpectedUncertaintyResult {
   double expected = 0.0;     // E[U] (exact or estimated)
-  double standard_error = 0.0;  // of the estimate: 0 when enumerated; the sample standard
-                                // deviation over √S otherwise (LHS makes it an upper bound)
   int uncertain_links = 0;   // registrations with 0 < P_L < 1
   int evaluations = 0;       // outcomes evaluated
   bool exact = false;        // enumerated

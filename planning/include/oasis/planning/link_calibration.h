@@ -38,6 +38,13 @@ class ProbabilityBins {
 
     double mean_predicted() const;  // NaN for an empty bin
     double observed() const;        // successes / predictions; NaN for an empty bin
+    // Pools another tally of the same range (e.g. another run's) into this one.
+    Bin& operator+=(const Bin& other) {
+      predictions += other.predictions;
+      successes += other.successes;
+      predicted_sum += other.predicted_sum;
+      return *this;
+    }
   };
 
   // InvalidArgument naming `bins` unless in [1, 1000].
