@@ -1,7 +1,9 @@
 #include "testing/program.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -31,7 +33,15 @@ std::string ReadFile(const std::string& path) {
 }
 
 std::string ScratchFile(const std::string& prefix, const std::string& name) {
-  const std::string path = std::string(OASIS_BINARY_DIR) + "/" + prefix + name;
+  // ctest runs each test case as its own process, in parallel: a name shared between cases
+  // of one file would let one case's set-up remove the file another case is reading.
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string test_name =
+      test == nullptr ? "" : std::string(test->test_suite_name()) + "." + test->name() + "_";
+  for (char& c : test_name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_') c = '_';
+  }
+  const std::string path = std::string(OASIS_BINARY_DIR) + "/" + prefix + test_name + name;
   std::remove(path.c_str());
   return path;
 }

@@ -16,7 +16,8 @@ ProgramRun RunProgram(const std::string& program, const std::string& arguments);
 
 bool FileExists(const std::string& path);
 std::string ReadFile(const std::string& path);
-// <build>/<prefix><name>, removed if it exists.
+// <build>/<prefix><Suite.Test>_<name>, removed if it exists: one file per running test case,
+// so cases that ctest runs in parallel never share one.
 std::string ScratchFile(const std::string& prefix, const std::string& name);
 // A scratch file with `contents`.
 std::string WriteScratchFile(const std::string& prefix, const std::string& name,
