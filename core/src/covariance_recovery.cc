@@ -2,6 +2,7 @@
 
 #include <cholmod.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -28,6 +29,7 @@ struct CovarianceRecovery::Factorization {
 
   cholmod_common common;
   cholmod_factor* factor = nullptr;
+  std::vector<SuiteSparse_long> row_of_l;  // row of Λ_r → its row in L (the inverse of P)
 };
 
 namespace {
@@ -131,6 +133,12 @@ StatusOr<CovarianceRecovery> CovarianceRecovery::Create(
     return NumericalFailureError(message.str());
   }
   if (common->status < CHOLMOD_OK) return CholmodFailure("factorization", *common);
+  const cholmod_factor& factor = *factorization->factor;
+  const Index* permutation = static_cast<const Index*>(factor.Perm);
+  factorization->row_of_l.resize(factor.n);
+  for (Index k = 0; k < static_cast<Index>(factor.n); ++k) {
+    factorization->row_of_l[permutation != nullptr ? permutation[k] : k] = k;
+  }
   recovery.factorization_ = std::move(factorization);
   return recovery;
 }
@@ -156,28 +164,131 @@ CholmodDensePtr IdentityColumns(Index dimension, const std::vector<int>& blocks,
   return columns;
 }
 
+// The outputs and workspace of cholmod_l_solve2, reused over a node's 6 columns and freed at the end.
+struct SparseSolveWorkspace {
+  explicit SparseSolveWorkspace(cholmod_common* common) : common(common) {}
+  ~SparseSolveWorkspace() {
+    cholmod_l_free_dense(&X, common);
+    cholmod_l_free_sparse(&Xset, common);
+    cholmod_l_free_dense(&Y, common);
+    cholmod_l_free_dense(&E, common);
+  }
+  SparseSolveWorkspace(const SparseSolveWorkspace&) = delete;
+  SparseSolveWorkspace& operator=(const SparseSolveWorkspace&) = delete;
+
+  cholmod_common* common;
+  cholmod_dense* X = nullptr;
+  cholmod_sparse* Xset = nullptr;
+  cholmod_dense* Y = nullptr;
+  cholmod_dense* E = nullptr;
+};
+
 }  // namespace
+
+StatusOr<CovarianceRecovery::ForwardColumns> CovarianceRecovery::ForwardSubstitutionOfBlock(
+    int index) const {
+  ForwardColumns result;
+  const int block = reduced_block_[index];
+  if (factorization_ == nullptr || block < 0) return result;  // a fixed node: Y_a = 0
+  cholmod_common* common = &factorization_->common;
+  cholmod_factor* factor = factorization_->factor;
+  const CholmodDensePtr B(cholmod_l_zeros(factor->n, 1, CHOLMOD_REAL, common),
+                          CholmodDenseDeleter{common});
+  const CholmodSparsePtr Bset(cholmod_l_allocate_sparse(factor->n, 1, 1, /*sorted=*/1, /*packed=*/1,
+                                                        /*stype=*/0, CHOLMOD_PATTERN, common),
+                              CholmodSparseDeleter{common});
+  if (B == nullptr || Bset == nullptr) return CholmodFailure("allocation", *common);
+  static_cast<Index*>(Bset->p)[0] = 0;
+  static_cast<Index*>(Bset->p)[1] = 1;
+  double* b = static_cast<double*>(B->x);
+
+  // Each column on its own path (CHOLMOD's sparse solve takes one right-hand side), then the
+  // six merged onto the union of their rows.
+  SparseSolveWorkspace workspace(common);
+  std::vector<std::pair<Index, int>> entries;  // (row of L, column) of every computed value
+  std::vector<double> entry_values;
+  for (int c = 0; c < kPoseTangentSize; ++c) {
+    const Index row = factorization_->row_of_l[Index{kPoseTangentSize} * block + c];
+    static_cast<Index*>(Bset->i)[0] = row;
+    b[row] = 1.0;
+    const int solved = cholmod_l_solve2(CHOLMOD_L, factor, B.get(), Bset.get(), &workspace.X,
+                                        &workspace.Xset, &workspace.Y, &workspace.E, common);
+    b[row] = 0.0;
+    if (!solved) return CholmodFailure("sparse forward substitution", *common);
+    const Index* xset = static_cast<const Index*>(workspace.Xset->i);
+    const Index count = static_cast<const Index*>(workspace.Xset->p)[1];
+    const double* x = static_cast<const double*>(workspace.X->x);
+    for (Index k = 0; k < count; ++k) {
+      entries.emplace_back(xset[k], c);
+      entry_values.push_back(x[xset[k]]);
+    }
+  }
+  std::vector<size_t> order(entries.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return entries[a] < entries[b]; });
+  for (size_t k : order) {
+    if (result.rows.empty() || result.rows.back() != entries[k].first) {
+      result.rows.push_back(entries[k].first);
+    }
+  }
+  result.values.setZero(static_cast<Eigen::Index>(result.rows.size()), kPoseTangentSize);
+  Eigen::Index at = -1;
+  Index previous_row = -1;
+  for (size_t k : order) {
+    if (entries[k].first != previous_row) {
+      ++at;
+      previous_row = entries[k].first;
+    }
+    result.values(at, entries[k].second) = entry_values[k];
+  }
+  return result;
+}
+
+StatusOr<CovarianceRecovery::ForwardColumns> CovarianceRecovery::ForwardSubstitution(
+    NodeId id) const {
+  OASIS_ASSIGN_OR_RETURN(const int index, snapshot_->IndexOf(id));
+  return ForwardSubstitutionOfBlock(index);
+}
+
+Matrix6d CovarianceRecovery::Covariance(const ForwardColumns& a, const ForwardColumns& b) {
+  // Sum of outer products over the shared rows: each term is exactly symmetric when a is b.
+  Matrix6d covariance = Matrix6d::Zero();
+  size_t i = 0, j = 0;
+  while (i < a.rows.size() && j < b.rows.size()) {
+    if (a.rows[i] < b.rows[j]) {
+      ++i;
+    } else if (b.rows[j] < a.rows[i]) {
+      ++j;
+    } else {
+      covariance.noalias() += a.values.row(static_cast<Eigen::Index>(i)).transpose() *
+                              b.values.row(static_cast<Eigen::Index>(j));
+      ++i;
+      ++j;
+    }
+  }
+  return covariance;
+}
 
 StatusOr<Eigen::MatrixXd> CovarianceRecovery::JointCovariance(
     const std::vector<int>& indices) const {
   const Eigen::Index size = kPoseTangentSize * static_cast<Eigen::Index>(indices.size());
   Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(size, size);
   if (factorization_ == nullptr || indices.empty()) return covariance;
-  std::vector<int> blocks;
-  blocks.reserve(indices.size());
-  for (int i : indices) blocks.push_back(reduced_block_[i]);
-
-  cholmod_common* common = &factorization_->common;
-  cholmod_factor* factor = factorization_->factor;
-  const CholmodDensePtr E = IdentityColumns(factor->n, blocks, common);
-  if (E == nullptr) return CholmodFailure("allocation", *common);
-  const CholmodDensePtr PE(cholmod_l_solve(CHOLMOD_P, factor, E.get(), common), CholmodDenseDeleter{common});
-  if (PE == nullptr) return CholmodFailure("permutation", *common);
-  const CholmodDensePtr Y(cholmod_l_solve(CHOLMOD_L, factor, PE.get(), common), CholmodDenseDeleter{common});
-  if (Y == nullptr) return CholmodFailure("forward substitution", *common);
-  // Σ = Yᵀ Y, lower triangle by a symmetric rank update, mirrored so Σ is exactly symmetric.
-  covariance.selfadjointView<Eigen::Lower>().rankUpdate(AsEigen(*Y).transpose());
-  covariance.triangularView<Eigen::StrictlyUpper>() = covariance.transpose();
+  std::vector<ForwardColumns> columns;
+  columns.reserve(indices.size());
+  for (int index : indices) {
+    OASIS_ASSIGN_OR_RETURN(ForwardColumns forward, ForwardSubstitutionOfBlock(index));
+    columns.push_back(std::move(forward));
+  }
+  // The lower blocks, mirrored so that Σ is exactly symmetric.
+  for (size_t a = 0; a < indices.size(); ++a) {
+    for (size_t b = 0; b <= a; ++b) {
+      const Matrix6d block = Covariance(columns[a], columns[b]);
+      covariance.block<kPoseTangentSize, kPoseTangentSize>(kPoseTangentSize * a, kPoseTangentSize * b) = block;
+      covariance.block<kPoseTangentSize, kPoseTangentSize>(kPoseTangentSize * b, kPoseTangentSize * a) =
+          block.transpose();
+    }
+  }
   return covariance;
 }
 

@@ -3,14 +3,6 @@
 #include <algorithm>
 
 namespace oasis {
-namespace {
-
-constexpr int kBlock = kPoseTangentSize;
-// Keyframes solved for at once: a multi-right-hand-side solve runs at BLAS-3 speed, but holds two
-// 6n-row dense blocks per keyframe (58 MB per keyframe at 100,000 poses), so batches stay small.
-constexpr size_t kMaxBatch = 4;
-
-}  // namespace
 
 StatusOr<KeyframeCovarianceCache> KeyframeCovarianceCache::Create(
     const CovarianceRecovery* covariance, int anchor_index) {
@@ -26,45 +18,39 @@ StatusOr<KeyframeCovarianceCache> KeyframeCovarianceCache::Create(
 }
 
 Status KeyframeCovarianceCache::Cover(const std::vector<int>& indices) {
-  std::vector<int> missing;
   for (int index : indices) {
     if (index < 0 || index >= static_cast<int>(slot_.size())) {
       return InvalidArgumentError("keyframe block index " + std::to_string(index) +
                                   " is not in the snapshot");
     }
-    if (slot_[index] < 0 && std::find(missing.begin(), missing.end(), index) == missing.end()) {
-      missing.push_back(index);
-    }
   }
-  for (size_t start = 0; start < missing.size(); start += kMaxBatch) {
-    const size_t end = std::min(missing.size(), start + kMaxBatch);
-    OASIS_RETURN_IF_ERROR(AddBatch({missing.begin() + start, missing.begin() + end}));
+  for (int index : indices) {
+    if (slot_[index] < 0) OASIS_RETURN_IF_ERROR(Add(index));
   }
   return Status::Ok();
 }
 
-// The batch's block columns give its rows and columns against every covered keyframe, itself
-// included.
-Status KeyframeCovarianceCache::AddBatch(const std::vector<int>& batch) {
-  const InformationSnapshot& snapshot = *covariance_->snapshot();
-  std::vector<NodeId> batch_ids;
-  for (int index : batch) batch_ids.push_back(snapshot.node_id(index));
-  std::vector<NodeId> covered_ids;  // after growing: the covered ones, then the batch
-  for (int index : covered_) covered_ids.push_back(snapshot.node_id(index));
-  covered_ids.insert(covered_ids.end(), batch_ids.begin(), batch_ids.end());
-  OASIS_ASSIGN_OR_RETURN(const Eigen::MatrixXd columns,
-                         covariance_->CrossCovariance(covered_ids, batch_ids));
-  const Eigen::Index old_size = joint_.rows();
-  const Eigen::Index size = columns.rows();
-  Eigen::MatrixXd grown(size, size);
-  grown.topLeftCorner(old_size, old_size) = joint_;
-  grown.rightCols(columns.cols()) = columns;
-  grown.bottomLeftCorner(columns.cols(), old_size) = columns.topRows(old_size).transpose();
-  joint_ = std::move(grown);
-  for (int index : batch) {
-    slot_[index] = num_covered();
-    covered_.push_back(index);
+// The new keyframe's blocks against every covered keyframe, itself included. The joint matrix
+// doubles its room when full, so covering k keyframes copies O(k²) numbers in all.
+Status KeyframeCovarianceCache::Add(int index) {
+  OASIS_ASSIGN_OR_RETURN(CovarianceRecovery::ForwardColumns forward,
+                         covariance_->ForwardSubstitution(covariance_->snapshot()->node_id(index)));
+  const int slot = num_covered();
+  const Eigen::Index needed = kPoseTangentSize * (slot + 1);
+  if (joint_.rows() < needed) {
+    Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(2 * needed, 2 * needed);
+    grown.topLeftCorner(joint_.rows(), joint_.cols()) = joint_;
+    joint_ = std::move(grown);
   }
+  forward_.push_back(std::move(forward));
+  for (int other = 0; other <= slot; ++other) {
+    const Matrix6d block = CovarianceRecovery::Covariance(forward_[other], forward_[slot]);
+    joint_.block<kPoseTangentSize, kPoseTangentSize>(kPoseTangentSize * other, kPoseTangentSize * slot) = block;
+    joint_.block<kPoseTangentSize, kPoseTangentSize>(kPoseTangentSize * slot, kPoseTangentSize * other) =
+        block.transpose();
+  }
+  slot_[index] = slot;
+  covered_.push_back(index);
   return Status::Ok();
 }
 

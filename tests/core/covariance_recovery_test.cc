@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <random>
@@ -170,6 +171,75 @@ TEST(CovarianceRecoveryTest, MatchesDenseInverseOnALargerGraph) {
   ExpectMatchesDense(*snapshot, *recovery, 1e-9);
 }
 
+// Y_aᵀ Y_b of two nodes' sparse forward substitutions is their block of the dense inverse, on a
+// supernodal factor and a simplicial one.
+TEST(CovarianceRecoveryTest, ForwardSubstitutionsPairIntoTheDenseInverse) {
+  for (const auto& [n, edges] : {std::pair<int, Edges>{8, ChainWithLoops()},
+                                 std::pair<int, Edges>{80, DenseGraph(80, 4, 3)}}) {
+    auto snapshot = BuildOrDie(RandomGraph(n, edges, /*prior=*/true, 5));
+    auto recovery = CovarianceRecovery::Create(snapshot);
+    ASSERT_TRUE(recovery.ok()) << recovery.status().ToString();
+    const Eigen::MatrixXd expected = DenseCovariance(*snapshot);
+    std::vector<CovarianceRecovery::ForwardColumns> forward;
+    for (int i = 0; i < n; ++i) {
+      auto columns = recovery->ForwardSubstitution(snapshot->node_id(i));
+      ASSERT_TRUE(columns.ok()) << columns.status().ToString();
+      EXPECT_TRUE(std::is_sorted(columns->rows.begin(), columns->rows.end()));
+      EXPECT_EQ(std::adjacent_find(columns->rows.begin(), columns->rows.end()), columns->rows.end());
+      ASSERT_EQ(columns->values.rows(), static_cast<Eigen::Index>(columns->rows.size()));
+      forward.push_back(*std::move(columns));
+    }
+    for (int a = 0; a < n; a += 3) {
+      for (int b = 0; b < n; b += 5) {
+        const Matrix6d block = CovarianceRecovery::Covariance(forward[a], forward[b]);
+        EXPECT_LT(RelativeError(block, expected.block<6, 6>(6 * a, 6 * b)), 1e-9)
+            << "nodes " << a << ", " << b << " of " << n;
+      }
+    }
+    EXPECT_EQ(CovarianceRecovery::Covariance(forward[1], forward[1]),
+              CovarianceRecovery::Covariance(forward[1], forward[1]).transpose());
+  }
+  auto unknown = CovarianceRecovery::Create(BuildOrDie(RandomGraph(8, ChainWithLoops(), true)));
+  ASSERT_TRUE(unknown.ok());
+  EXPECT_EQ(unknown->ForwardSubstitution(NodeId{5}).status().code(), StatusCode::kNotFound);
+}
+
+// The point of the sparse solve: on a survey-like mesh (keyframes along tracklines, linked to the
+// neighbouring tracklines) a node's forward substitution lives on its elimination-tree path, a
+// small part of the factor's rows for most nodes (a dense solve touches them all).
+TEST(CovarianceRecoveryTest, ForwardSubstitutionTouchesOnlyItsPath) {
+  constexpr int kSide = 30;  // kSide tracklines of kSide keyframes
+  auto at = [](int line, int along) { return Id(kSide * line + along); };
+  SnapshotBuilder builder;
+  for (int i = 0; i < kSide * kSide; ++i) ASSERT_TRUE(builder.AddNode(Id(i), RandomPose(i)).ok());
+  const Matrix6d identity = Matrix6d::Identity();
+  auto link = [&](NodeId a, NodeId b) {  // measures δ_b − δ_a with unit information
+    ASSERT_TRUE(builder.AddInformationBlock(a, a, identity).ok());
+    ASSERT_TRUE(builder.AddInformationBlock(a, b, -identity).ok());
+    ASSERT_TRUE(builder.AddInformationBlock(b, b, identity).ok());
+  };
+  for (int line = 0; line < kSide; ++line) {
+    for (int along = 0; along < kSide; ++along) {
+      if (along + 1 < kSide) link(at(line, along), at(line, along + 1));
+      if (line + 1 < kSide) link(at(line, along), at(line + 1, along));
+    }
+  }
+  ASSERT_TRUE(builder.AddInformationBlock(Id(0), Id(0), identity).ok());
+  builder.set_has_gauge(true);
+  auto snapshot = BuildOrDie(builder);
+  auto recovery = CovarianceRecovery::Create(snapshot);
+  ASSERT_TRUE(recovery.ok()) << recovery.status().ToString();
+  std::vector<size_t> rows;
+  for (int i = 0; i < kSide * kSide; ++i) {
+    auto columns = recovery->ForwardSubstitution(Id(i));
+    ASSERT_TRUE(columns.ok());
+    rows.push_back(columns->rows.size());
+  }
+  std::nth_element(rows.begin(), rows.begin() + rows.size() / 2, rows.end());
+  EXPECT_LT(rows[rows.size() / 2], static_cast<size_t>(snapshot->dimension()) / 4)
+      << "median rows of " << snapshot->dimension();
+}
+
 TEST(CovarianceRecoveryTest, FixedNodesHaveZeroCovariance) {
   SnapshotBuilder builder = RandomGraph(8, ChainWithLoops(), /*prior=*/false);
   ASSERT_TRUE(builder.MarkFixed(Id(3)).ok());
@@ -178,6 +248,10 @@ TEST(CovarianceRecoveryTest, FixedNodesHaveZeroCovariance) {
   auto recovery = CovarianceRecovery::Create(snapshot);
   ASSERT_TRUE(recovery.ok()) << recovery.status().ToString();
   ExpectMatchesDense(*snapshot, *recovery, 1e-9);
+  auto fixed_forward = recovery->ForwardSubstitution(Id(3));
+  ASSERT_TRUE(fixed_forward.ok());
+  EXPECT_TRUE(fixed_forward->rows.empty());
+  EXPECT_EQ(fixed_forward->values.rows(), 0);
 
   // Two fixed nodes, one of them first, and a prior as well.
   SnapshotBuilder two = RandomGraph(8, ChainWithLoops(), /*prior=*/true);

@@ -7,8 +7,9 @@
 namespace oasis {
 namespace {
 
-// The cache, grown in several calls and in batches larger than one solve takes, must hold the
-// joint covariance CovarianceRecovery::JointMarginal gives for the same keyframes.
+// The cache, grown in several calls, must hold the joint covariance of the same keyframes that
+// CovarianceRecovery::CrossCovariance gives (full solves Λ⁻¹E, independent of the sparse forward
+// substitutions the cache pairs).
 TEST(KeyframeCovarianceCacheTest, EqualsTheJointMarginal) {
   auto fixture = testing::MakeSurveyFixture();
   ASSERT_TRUE(fixture->graph.SetFixed(3).ok());
@@ -22,7 +23,7 @@ TEST(KeyframeCovarianceCacheTest, EqualsTheJointMarginal) {
   EXPECT_EQ(cache->num_covered(), 1);
 
   const std::vector<int> first = {0, 3, 7, 7, 20};  // a repeat, a fixed keyframe
-  std::vector<int> second;                           // more than one batch
+  std::vector<int> second;
   for (int i = 1; i < n - 1; i += 2) second.push_back(i);
   ASSERT_TRUE(cache->Cover(first).ok());
   ASSERT_TRUE(cache->Cover(second).ok());
@@ -36,7 +37,7 @@ TEST(KeyframeCovarianceCacheTest, EqualsTheJointMarginal) {
   EXPECT_GT(cache->num_covered(), 16);
   std::vector<NodeId> ids;
   for (int i : covered) ids.push_back((*snapshot)->node_id(i));
-  auto joint = covariance->JointMarginal(ids);
+  auto joint = covariance->CrossCovariance(ids, ids);
   ASSERT_TRUE(joint.ok());
   for (size_t a = 0; a < covered.size(); ++a) {
     for (size_t b = 0; b < covered.size(); ++b) {

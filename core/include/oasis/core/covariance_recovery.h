@@ -9,14 +9,19 @@
 //
 // With E_i the 6 columns of the identity belonging to node i:
 //   block column   Σ_{*i} = Λ_r⁻¹ E_i                    (one solve with 6 right-hand sides)
-//   joint marginal Σ_{ab} = Y_aᵀ Y_b,  Y = L⁻¹ P [E_a …]  (forward substitution only)
-// so nothing dense is 6n × 6n: a query on k nodes costs O(6k · nnz(L)) time and 6k · 6n doubles.
+//   joint marginal Σ_{ab} = Y_aᵀ Y_b,  Y_a = L⁻¹ P E_a    (forward substitution only)
+// A block column costs O(6 · nnz(L)). The forward substitution of a unit column is sparse: it is
+// non-zero only on the elimination-tree path from that column to the root, so Y_a is computed on
+// that path alone (CHOLMOD's sparse solve, cholmod_solve2 with Bset) and a joint marginal of k
+// nodes costs their k paths plus the k² products over the rows the paths share, never the whole
+// factor.
 // Covariances are in the snapshot's tangent convention (docs/conventions.md): (x, y, z, θx, θy,
 // θz), world frame, and a fixed node's rows and columns are zero.
 //
 // Not thread-safe: queries share CHOLMOD's workspace; use one CovarianceRecovery per thread.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -57,8 +62,20 @@ class CovarianceRecovery {
   StatusOr<Eigen::MatrixXd> CrossCovariance(const std::vector<NodeId>& rows,
                                             const std::vector<NodeId>& columns) const;
   // The 6k × 6k joint covariance of `ids` in the given order (repeats allowed; an empty list gives
-  // a 0 × 0 matrix), from one multi-right-hand-side solve. NotFound names an unknown node.
+  // a 0 × 0 matrix), from their sparse forward substitutions. NotFound names an unknown node.
   StatusOr<Eigen::MatrixXd> JointMarginal(const std::vector<NodeId>& ids) const;
+
+  // Y_a = L⁻¹ P E_a of one node on the rows of L where it can be non-zero (the union of the
+  // elimination-tree paths of its 6 columns; empty for a fixed node). Σ_ab = Y_aᵀ Y_b
+  // (Covariance below), so a caller can keep the columns of the nodes it needs and pair any two.
+  struct ForwardColumns {
+    std::vector<std::int64_t> rows;                    // ascending rows of L
+    Eigen::Matrix<double, Eigen::Dynamic, 6> values;   // Y_a at those rows
+  };
+  // NotFound names an unknown node.
+  StatusOr<ForwardColumns> ForwardSubstitution(NodeId id) const;
+  // Y_aᵀ Y_b over the rows the two share.
+  static Matrix6d Covariance(const ForwardColumns& a, const ForwardColumns& b);
 
   // CHOLMOD's cheap estimate of 1/cond(Λ_r), (min_j L_jj / max_j L_jj)²: values near machine
   // epsilon mean nearly singular (e.g. a graph component the gauge does not reach). 1 if every
@@ -73,6 +90,7 @@ class CovarianceRecovery {
 
   // The joint covariance Yᵀ Y, Y = L⁻¹ P [E_i …], of the nodes with these block indices.
   StatusOr<Eigen::MatrixXd> JointCovariance(const std::vector<int>& indices) const;
+  StatusOr<ForwardColumns> ForwardSubstitutionOfBlock(int index) const;
 
   std::shared_ptr<const InformationSnapshot> snapshot_;
   // Node block index → its block index in Λ_r, or −1 for a fixed node.

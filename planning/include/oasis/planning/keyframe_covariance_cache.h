@@ -1,9 +1,11 @@
 // KeyframeCovarianceCache: the joint prior covariance of the keyframes one planning event
 // involves — the current keyframe and every keyframe a roadmap edge proposes to register with —
-// read from the snapshot's factorization. It grows as edges bring new keyframes: one block
-// column Σ_{*t} = Λ⁻¹E_t per new keyframe t (sparse solves, in batches), whose rows at the covered
-// keyframes are the new blocks. Its size depends on how many keyframes the event involves, never
-// on the map's size. Not thread-safe.
+// read from the snapshot's factorization. It grows as edges bring new keyframes: each new
+// keyframe t costs one sparse forward substitution Y_t = L⁻¹ P E_t (its elimination-tree path in
+// the factor, CovarianceRecovery::ForwardSubstitution), kept, and its blocks with the covered
+// keyframes are Σ_{st} = Y_sᵀ Y_t over the rows their paths share. Its work and memory depend on
+// how many keyframes the event involves and on their paths, not on the whole factor. Not
+// thread-safe.
 #pragma once
 
 #include <vector>
@@ -35,12 +37,13 @@ class KeyframeCovarianceCache {
  private:
   KeyframeCovarianceCache(const CovarianceRecovery* covariance, int num_nodes)
       : covariance_(covariance), slot_(num_nodes, -1) {}
-  Status AddBatch(const std::vector<int>& batch);
+  Status Add(int index);
 
   const CovarianceRecovery* covariance_;
   std::vector<int> slot_;     // per snapshot block index: its slot, or −1
   std::vector<int> covered_;  // per slot: the snapshot block index
-  Eigen::MatrixXd joint_;     // 6 rows and columns per slot
+  std::vector<CovarianceRecovery::ForwardColumns> forward_;  // per slot: Y of its keyframe
+  Eigen::MatrixXd joint_;     // 6 rows and columns per slot, with room to grow
 };
 
 }  // namespace oasis
