@@ -23,6 +23,9 @@ if(TARGET oasis::rendered_survey)
   oasis_add_program(bench_predictions
     SOURCES survey/bench_predictions.cc
     DEPS oasis::rendered_survey oasis::survey oasis::examples_common gflags glog::glog)
+  oasis_add_program(bench_tradeoff
+    SOURCES survey/bench_tradeoff.cc survey/tradeoff_sweep.cc survey/tradeoff_report.cc
+    DEPS oasis::rendered_survey oasis::survey oasis::plot oasis::examples_common gflags glog::glog)
   oasis_add_program(bench_imagery
     SOURCES imagery/bench_imagery.cc
     DEPS oasis::rendered_survey oasis::examples_common gflags glog::glog)

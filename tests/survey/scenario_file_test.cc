@@ -55,6 +55,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.plan_every, b.plan_every);
   EXPECT_EQ(a.lookahead, b.lookahead);
   EXPECT_EQ(a.det_every, b.det_every);
+  EXPECT_EQ(a.pdn_trigger, b.pdn_trigger);
   EXPECT_EQ(a.alpha, b.alpha);
   EXPECT_EQ(a.d_upper, b.d_upper);
   EXPECT_EQ(a.beta, b.beta);
@@ -97,6 +98,7 @@ const char kFullFile[] =
     "plan_every = 6\n"
     "lookahead = 5\n"
     "det_every = 3\n"
+    "pdn_trigger = 0.8\n"
     "alpha = 0.8\n"
     "d_upper = 50\n"
     "beta = 25\n"
@@ -136,6 +138,7 @@ Scenario FullScenario() {
   s.plan_every = 6;
   s.lookahead = 5;
   s.det_every = 3;
+  s.pdn_trigger = 0.8;
   s.alpha = 0.8;
   s.d_upper = 50;
   s.beta = 25;

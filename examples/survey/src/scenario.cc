@@ -89,6 +89,7 @@ Status Scenario::Validate() const {
       .Check("plan_every", plan_every, plan_every > 0.0, "> 0")
       .Check("lookahead", lookahead, lookahead > 0.0, "> 0")
       .Check("det_every", det_every, det_every >= 1, ">= 1")
+      .Check("pdn_trigger", pdn_trigger, pdn_trigger > 0.0, "> 0")
       .Check("alpha", alpha, alpha >= 0.0 && alpha <= 1.0, "in [0, 1]")
       .Check("d_upper", d_upper, d_upper > 0.0, "> 0")
       .Check("beta", beta, beta >= 1, ">= 1")

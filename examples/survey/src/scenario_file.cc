@@ -71,6 +71,7 @@ const std::vector<Key>& Keys() {
       Real("plan_every", &Scenario::plan_every),
       Real("lookahead", &Scenario::lookahead),
       Integer("det_every", &Scenario::det_every),
+      Real("pdn_trigger", &Scenario::pdn_trigger),
       Real("alpha", &Scenario::alpha, "Planner"),
       Real("d_upper", &Scenario::d_upper),
       Integer("beta", &Scenario::beta),

@@ -376,7 +376,7 @@ Status SurveySimulator::Impl::Decide() {
     }
     case Strategy::kPdn: {
       const double uncertainty = result_.keyframes.back().uncertainty;
-      if (!survey_left || uncertainty <= scenario_.threshold) return Status::Ok();
+      if (!survey_left || uncertainty <= scenario_.pdn_trigger * scenario_.threshold) return Status::Ok();
       if (!result_.revisits.empty() && exploration_since_revisit_ < scenario_.plan_every) return Status::Ok();
       return PlanPdn(current, uncertainty);
     }

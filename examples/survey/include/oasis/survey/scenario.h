@@ -96,6 +96,7 @@ struct Scenario {
   double plan_every = 5.0;      // metres of exploration between planning events (also at every trackline end), > 0
   double lookahead = 4.0;       // metres of the nominal policy given to the planner, > 0
   int det_every = 2;            // DET: retrace every det_every-th trackline, ≥ 1
+  double pdn_trigger = 1.0;     // PDN revisits when U exceeds pdn_trigger · U_upper, > 0
 
   // --- Planner (METHOD §5–6) ---
   double alpha = 0.9;              // [0, 1]
