@@ -253,6 +253,9 @@ struct Row {
   double peak_rss_mb = 0.0;             // after the fast side
   double planner_setup_seconds = 0.0;   // RrgPlanner::Setup: the snapshot's factorization
   double planner_solve_seconds = 0.0;   // RrgPlanner::Solve within the budget
+  double planner_edge_seconds = 0.0;    // … of the solve: link proposals and edge information
+  double planner_keyframe_seconds = 0.0;  // … the edges' keyframe covariances
+  double planner_evaluation_seconds = 0.0;  // … the candidates' evaluations
   long long planner_candidates = 0;     // candidates propagated by it
   int planner_iterations = 0;
   double planner_peak_rss_mb = 0.0;     // after the planning event
@@ -278,6 +281,9 @@ Status RunPlanningEvent(const PlanningProblem& problem, Row* row) {
   OASIS_ASSIGN_OR_RETURN(const PlanResult result,
                          planner.Solve(TerminationCondition::TimeBudgetMilliseconds(FLAGS_planner_budget_ms)));
   row->planner_solve_seconds = result.stats.total_seconds;
+  row->planner_edge_seconds = result.stats.edge_seconds;
+  row->planner_keyframe_seconds = result.stats.keyframe_covariance_seconds;
+  row->planner_evaluation_seconds = result.stats.evaluation_seconds;
   row->planner_candidates = result.stats.candidates_propagated;
   row->planner_iterations = result.stats.iterations;
   row->planner_peak_rss_mb = PeakResidentMegabytes();
@@ -429,13 +435,17 @@ int Main() {
                 r.prepare_seconds, r.fast_ms, r.candidates_per_second, r.naive_ms, r.ratio,
                 r.event_ratio, r.max_rel_error, r.peak_rss_mb);
   }
-  std::printf("\n%8s %12s %12s %12s %8s %12s\n", "poses", "setup_s", "solve_s", "candidates",
-              "iters", "event_rss_MB");
+  std::printf("\n%8s %10s %10s %10s %12s %10s %12s %8s %12s\n", "poses", "setup_s", "solve_s",
+              "edges_s", "keyframes_s", "eval_s", "candidates", "iters", "event_rss_MB");
   for (const Row& r : rows) {
-    std::printf("%8d %12.2f %12.2f %12lld %8d %12.0f\n", r.poses, r.planner_setup_seconds,
-                r.planner_solve_seconds, r.planner_candidates, r.planner_iterations,
-                r.planner_peak_rss_mb);
+    std::printf("%8d %10.2f %10.2f %10.3f %12.3f %10.3f %12lld %8d %12.0f\n", r.poses,
+                r.planner_setup_seconds, r.planner_solve_seconds, r.planner_edge_seconds,
+                r.planner_keyframe_seconds, r.planner_evaluation_seconds, r.planner_candidates,
+                r.planner_iterations, r.planner_peak_rss_mb);
   }
+  std::printf("(a planning event: setup = the snapshot's factorization; of the solve, edges = link "
+              "proposals and edge information, keyframes = the edges' keyframe covariances, eval = "
+              "the candidates' evaluations)\n");
   std::printf("(naive: %s candidates per size at most, %.0f s at most; event_x: %d candidates, "
               "once-per-event work included)\n",
               std::to_string(FLAGS_naive_candidates).c_str(), FLAGS_naive_seconds,
@@ -468,6 +478,9 @@ int Main() {
           .Key("peak_rss_mb").Double(r.peak_rss_mb)
           .Key("planner_setup_seconds").Double(r.planner_setup_seconds)
           .Key("planner_solve_seconds").Double(r.planner_solve_seconds)
+          .Key("planner_edge_seconds").Double(r.planner_edge_seconds)
+          .Key("planner_keyframe_covariance_seconds").Double(r.planner_keyframe_seconds)
+          .Key("planner_evaluation_seconds").Double(r.planner_evaluation_seconds)
           .Key("planner_candidates_propagated").Int(r.planner_candidates)
           .Key("planner_iterations").Int(r.planner_iterations)
           .Key("planner_peak_rss_mb").Double(r.planner_peak_rss_mb)

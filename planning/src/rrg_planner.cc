@@ -1,5 +1,7 @@
 #include "oasis/planning/rrg_planner.h"
 
+#include <chrono>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -72,8 +74,15 @@ void RrgPlanner::Clear() {
   rng_.seed(options_.seed);
 }
 
+namespace {
+double SecondsSince(TerminationCondition::Clock::time_point start) {
+  return std::chrono::duration<double>(TerminationCondition::Clock::now() - start).count();
+}
+}  // namespace
+
 Status RrgPlanner::Setup(PlanningProblem problem) {
   Clear();
+  const auto start = TerminationCondition::Clock::now();
   OASIS_RETURN_IF_ERROR(options_.Validate());
   OASIS_RETURN_IF_ERROR(problem.Validate());
   auto problem_copy = std::make_unique<PlanningProblem>(std::move(problem));
@@ -100,12 +109,12 @@ Status RrgPlanner::Setup(PlanningProblem problem) {
   problem_ = std::move(problem_copy);
   covariance_ = std::move(covariance_ptr);
   proposer_ = std::make_unique<LinkProposer>(std::move(proposer));
+  stats_.setup_seconds = SecondsSince(start);
   return Status::Ok();
 }
 
 double RrgPlanner::ElapsedSeconds() const {
-  return seconds_before_solve_ +
-         std::chrono::duration<double>(TerminationCondition::Clock::now() - solve_start_).count();
+  return seconds_before_solve_ + SecondsSince(solve_start_);
 }
 
 double RrgPlanner::Cost(double uncertainty, double revisit_distance) const {
@@ -114,10 +123,14 @@ double RrgPlanner::Cost(double uncertainty, double revisit_distance) const {
 }
 
 Status RrgPlanner::Connect(int from, int to, bool on_chain) {
+  auto start = TerminationCondition::Clock::now();
   OASIS_ASSIGN_OR_RETURN(EdgeInformation information,
                          ComputeEdgeInformation(roadmap_.vertex(from).pose, roadmap_.vertex(to).pose,
                                                 options_.pose_spacing, *problem_, *proposer_));
+  stats_.edge_seconds += SecondsSince(start);
+  start = TerminationCondition::Clock::now();
   if (reduced_ != nullptr) OASIS_RETURN_IF_ERROR(reduced_->Prepare(information));
+  stats_.keyframe_covariance_seconds += SecondsSince(start);
   const int edge = roadmap_.AddEdge(from, to, on_chain, std::move(information));
   // Candidates already at `from` continue along the new edge.
   for (int c : roadmap_.vertex(from).candidates) {
@@ -243,7 +256,9 @@ Status RrgPlanner::Propagate(int parent_index, int edge_index) {
     return Status::Ok();
   }
   const int index = candidates_.Add(child);
+  const auto start = TerminationCondition::Clock::now();
   auto evaluated = Evaluate(index);
+  stats_.evaluation_seconds += SecondsSince(start);
   if (!evaluated.ok()) return evaluated.status().WithContext("evaluating a candidate path");
   candidates_[index].uncertainty = evaluated->uncertainty;
   candidates_[index].cost = Cost(evaluated->uncertainty, child.revisit_distance);

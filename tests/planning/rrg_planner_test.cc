@@ -82,6 +82,14 @@ TEST(RrgPlannerTest, IterationBudgetIsRespectedAndStatsAreFilled) {
   EXPECT_EQ(result->stats.vertices, planner.roadmap().num_vertices());
   EXPECT_GT(result->stats.total_seconds, 0.0);
   EXPECT_LE(result->stats.seconds_to_best, result->stats.total_seconds);
+  // The breakdown: Setup apart, and the parts of the solve within it.
+  const PlannerStats& stats = result->stats;
+  EXPECT_GT(stats.setup_seconds, 0.0);
+  EXPECT_GT(stats.edge_seconds, 0.0);
+  EXPECT_GT(stats.evaluation_seconds, 0.0);
+  EXPECT_GE(stats.keyframe_covariance_seconds, 0.0);
+  EXPECT_LE(stats.edge_seconds + stats.keyframe_covariance_seconds + stats.evaluation_seconds,
+            stats.total_seconds);
   EXPECT_GT(result->explore_uncertainty, 0.0);
   EXPECT_FALSE(result->path.empty());
   // Anytime: a second Solve continues the same event, exactly as one longer Solve would.

@@ -16,6 +16,14 @@ struct PlannerStats {
   int edges = 0;
   double total_seconds = 0.0;           // steady clock, the whole event
   double seconds_to_best = 0.0;         // until the selected path was found
+  // Where the event's time went (steady clock): Setup (the snapshot's factorization), the
+  // roadmap's edges (link proposals and their information), the prior covariances of the
+  // keyframes the edges register with, and the candidates' evaluations. Setup is not part of
+  // total_seconds.
+  double setup_seconds = 0.0;
+  double edge_seconds = 0.0;
+  double keyframe_covariance_seconds = 0.0;
+  double evaluation_seconds = 0.0;
   PlanAction action = PlanAction::kExplore;
   double predicted_uncertainty = 0.0;   // U at the end of the selected path
   double predicted_length = 0.0;        // metres, the selected path
