@@ -30,24 +30,16 @@ Status KeyframeCovarianceCache::Cover(const std::vector<int>& indices) {
   return Status::Ok();
 }
 
-// The new keyframe's blocks against every covered keyframe, itself included. The joint matrix
-// doubles its room when full, so covering k keyframes copies O(k²) numbers in all.
+// The new keyframe's blocks against every covered keyframe, itself included.
 Status KeyframeCovarianceCache::Add(int index) {
   OASIS_ASSIGN_OR_RETURN(CovarianceRecovery::ForwardColumns forward,
                          covariance_->ForwardSubstitution(covariance_->snapshot()->node_id(index)));
   const int slot = num_covered();
-  const Eigen::Index needed = kPoseTangentSize * (slot + 1);
-  if (joint_.rows() < needed) {
-    Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(2 * needed, 2 * needed);
-    grown.topLeftCorner(joint_.rows(), joint_.cols()) = joint_;
-    joint_ = std::move(grown);
-  }
   forward_.push_back(std::move(forward));
+  auto& row = lower_.emplace_back();
+  row.reserve(slot + 1);
   for (int other = 0; other <= slot; ++other) {
-    const Matrix6d block = CovarianceRecovery::Covariance(forward_[other], forward_[slot]);
-    joint_.block<kPoseTangentSize, kPoseTangentSize>(kPoseTangentSize * other, kPoseTangentSize * slot) = block;
-    joint_.block<kPoseTangentSize, kPoseTangentSize>(kPoseTangentSize * slot, kPoseTangentSize * other) =
-        block.transpose();
+    row.push_back(CovarianceRecovery::Covariance(forward_[slot], forward_[other]));
   }
   slot_[index] = slot;
   covered_.push_back(index);

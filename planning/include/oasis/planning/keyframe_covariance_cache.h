@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/StdVector>
 
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/core/status.h"
@@ -30,8 +31,8 @@ class KeyframeCovarianceCache {
 
   // Σ_{ab} of two covered keyframes (zero for a fixed one).
   Matrix6d Block(int a, int b) const {
-    return joint_.block<kPoseTangentSize, kPoseTangentSize>(kPoseTangentSize * slot_[a],
-                                                            kPoseTangentSize * slot_[b]);
+    const int s = slot_[a], t = slot_[b];
+    return s >= t ? lower_[s][t] : Matrix6d(lower_[t][s].transpose());
   }
 
  private:
@@ -43,7 +44,9 @@ class KeyframeCovarianceCache {
   std::vector<int> slot_;     // per snapshot block index: its slot, or −1
   std::vector<int> covered_;  // per slot: the snapshot block index
   std::vector<CovarianceRecovery::ForwardColumns> forward_;  // per slot: Y of its keyframe
-  Eigen::MatrixXd joint_;     // 6 rows and columns per slot, with room to grow
+  // Σ_st for t ≤ s, per slot s: the lower triangle, which grows by a row per keyframe without
+  // moving the rows before it.
+  std::vector<std::vector<Matrix6d, Eigen::aligned_allocator<Matrix6d>>> lower_;
 };
 
 }  // namespace oasis
