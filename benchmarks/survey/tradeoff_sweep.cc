@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "oasis/core/number_text.h"
 #include "oasis/examples/flag_lists.h"
 
 namespace oasis::benchmarks {
@@ -17,12 +18,6 @@ using survey::Strategy;
 std::string Number(double value) {
   char text[32];
   std::snprintf(text, sizeof(text), "%g", value);
-  return text;
-}
-
-std::string Exact(double value) {
-  char text[40];
-  std::snprintf(text, sizeof(text), "%.17g", value);
   return text;
 }
 
@@ -63,8 +58,8 @@ std::string SeedText(const std::vector<unsigned>& seeds) {
 // Header lines without the shard, which shards of one sweep differ in.
 std::string SweepIdentity(const SweepHeader& h) {
   std::ostringstream text;
-  text << "scenario=" << h.scenario << "\nthreshold_m_rad=" << Exact(h.threshold_m_rad)
-       << "\niterations=" << h.iterations << "\nbudget_ms=" << Exact(h.budget_ms) << "\nimagery=" << h.imagery
+  text << "scenario=" << h.scenario << "\nthreshold_m_rad=" << ExactNumber(h.threshold_m_rad)
+       << "\niterations=" << h.iterations << "\nbudget_ms=" << ExactNumber(h.budget_ms) << "\nimagery=" << h.imagery
        << "\nseeds=" << SeedText(h.seeds) << "\nruns=" << h.total_runs << "\n";
   return text.str();
 }
@@ -153,9 +148,9 @@ std::string RunFileText(const SweepHeader& header, const std::vector<TradeoffRun
        << kColumns << "\n";
   for (const TradeoffRun& r : runs) {
     text << r.index << "," << r.point << "," << r.strategy << "," << r.setting << "," << (r.is_default ? 1 : 0)
-         << "," << r.seed << "," << Exact(r.path_length_m) << "," << Exact(r.exploration_mean_uncertainty_fraction)
-         << "," << Exact(r.exploration_max_uncertainty_fraction) << "," << Exact(r.final_uncertainty_fraction)
-         << "," << Exact(r.final_rmse_m) << "," << Exact(r.cpu_seconds) << "\n";
+         << "," << r.seed << "," << ExactNumber(r.path_length_m) << "," << ExactNumber(r.exploration_mean_uncertainty_fraction)
+         << "," << ExactNumber(r.exploration_max_uncertainty_fraction) << "," << ExactNumber(r.final_uncertainty_fraction)
+         << "," << ExactNumber(r.final_rmse_m) << "," << ExactNumber(r.cpu_seconds) << "\n";
   }
   return text.str();
 }

@@ -70,7 +70,7 @@ struct SweepHeader {
 };
 
 // The run file of a shard: "key=value" header lines, then a CSV of its runs with every number
-// written exactly (%.17g), so a merged sweep reports bit for bit what the whole one would.
+// written exactly (ExactNumber: the shortest text that reads back to the same double), so a merged sweep reports bit for bit what the whole one would.
 std::string RunFileText(const SweepHeader& header, const std::vector<TradeoffRun>& runs);
 // InvalidArgument naming the file and line of anything malformed.
 Status ReadRunFile(const std::string& path, SweepHeader* header, std::vector<TradeoffRun>* runs);
