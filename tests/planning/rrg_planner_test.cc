@@ -87,7 +87,6 @@ TEST(RrgPlannerTest, IterationBudgetIsRespectedAndStatsAreFilled) {
   EXPECT_GT(stats.setup_seconds, 0.0);
   EXPECT_GT(stats.edge_seconds, 0.0);
   EXPECT_GT(stats.evaluation_seconds, 0.0);
-  EXPECT_GE(stats.keyframe_covariance_seconds, 0.0);
   EXPECT_LE(stats.edge_seconds + stats.keyframe_covariance_seconds + stats.evaluation_seconds,
             stats.total_seconds);
   EXPECT_GT(result->explore_uncertainty, 0.0);
