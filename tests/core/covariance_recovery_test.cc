@@ -1,21 +1,27 @@
 #include "oasis/core/covariance_recovery.h"
 
+#include <Eigen/SparseCholesky>
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "oasis/core/g2o_io.h"
+#include "oasis/core/g2o_pose_graph.h"
 #include "oasis/core/snapshot_builder.h"
 #include "oasis/factors/pose3_manifold.h"
 #include "oasis/factors/pose_factor_cost_function.h"
 #include "oasis/factors/relative_pose_factor.h"
 #include "testing/numeric_jacobian.h"
+#include "testing/shared_data.h"
 
 namespace oasis {
 namespace {
@@ -204,29 +210,36 @@ TEST(CovarianceRecoveryTest, ForwardSubstitutionsPairIntoTheDenseInverse) {
   EXPECT_EQ(unknown->ForwardSubstitution(NodeId{5}).status().code(), StatusCode::kNotFound);
 }
 
-// The point of the sparse solve: on a survey-like mesh (keyframes along tracklines, linked to the
-// neighbouring tracklines) a node's forward substitution lives on its elimination-tree path, a
-// small part of the factor's rows for most nodes (a dense solve touches them all).
-TEST(CovarianceRecoveryTest, ForwardSubstitutionTouchesOnlyItsPath) {
-  constexpr int kSide = 30;  // kSide tracklines of kSide keyframes
-  auto at = [](int line, int along) { return Id(kSide * line + along); };
+// A survey-like mesh: `side` tracklines of `side` keyframes, each linked to the next along its
+// trackline and to its neighbour on the next trackline (unit information), with a unit prior on
+// the first.
+SnapshotBuilder SurveyMesh(int side) {
+  auto at = [side](int line, int along) { return Id(side * line + along); };
   SnapshotBuilder builder;
-  for (int i = 0; i < kSide * kSide; ++i) ASSERT_TRUE(builder.AddNode(Id(i), RandomPose(i)).ok());
+  for (int i = 0; i < side * side; ++i) EXPECT_TRUE(builder.AddNode(Id(i), RandomPose(i)).ok());
   const Matrix6d identity = Matrix6d::Identity();
   auto link = [&](NodeId a, NodeId b) {  // measures δ_b − δ_a with unit information
-    ASSERT_TRUE(builder.AddInformationBlock(a, a, identity).ok());
-    ASSERT_TRUE(builder.AddInformationBlock(a, b, -identity).ok());
-    ASSERT_TRUE(builder.AddInformationBlock(b, b, identity).ok());
+    EXPECT_TRUE(builder.AddInformationBlock(a, a, identity).ok());
+    EXPECT_TRUE(builder.AddInformationBlock(a, b, -identity).ok());
+    EXPECT_TRUE(builder.AddInformationBlock(b, b, identity).ok());
   };
-  for (int line = 0; line < kSide; ++line) {
-    for (int along = 0; along < kSide; ++along) {
-      if (along + 1 < kSide) link(at(line, along), at(line, along + 1));
-      if (line + 1 < kSide) link(at(line, along), at(line + 1, along));
+  for (int line = 0; line < side; ++line) {
+    for (int along = 0; along < side; ++along) {
+      if (along + 1 < side) link(at(line, along), at(line, along + 1));
+      if (line + 1 < side) link(at(line, along), at(line + 1, along));
     }
   }
-  ASSERT_TRUE(builder.AddInformationBlock(Id(0), Id(0), identity).ok());
+  EXPECT_TRUE(builder.AddInformationBlock(Id(0), Id(0), identity).ok());
   builder.set_has_gauge(true);
-  auto snapshot = BuildOrDie(builder);
+  return builder;
+}
+
+// The point of the sparse solve: on the survey mesh a node's forward substitution lives on its
+// elimination-tree path, a small part of the factor's rows for most nodes (a dense solve touches
+// them all).
+TEST(CovarianceRecoveryTest, ForwardSubstitutionTouchesOnlyItsPath) {
+  constexpr int kSide = 30;
+  auto snapshot = BuildOrDie(SurveyMesh(kSide));
   auto recovery = CovarianceRecovery::Create(snapshot);
   ASSERT_TRUE(recovery.ok()) << recovery.status().ToString();
   std::vector<size_t> rows;
@@ -238,6 +251,70 @@ TEST(CovarianceRecoveryTest, ForwardSubstitutionTouchesOnlyItsPath) {
   std::nth_element(rows.begin(), rows.begin() + rows.size() / 2, rows.end());
   EXPECT_LT(rows[rows.size() / 2], static_cast<size_t>(snapshot->dimension()) / 4)
       << "median rows of " << snapshot->dimension();
+}
+
+// nnz(L) under AMD on the scalar Λ_r (Eigen's port, an independent ordering): the fill the
+// node-block ordering must match. Λ_r + I has Λ_r's pattern and is positive definite.
+std::int64_t ScalarAmdFactorNonZeros(const InformationSnapshot& snapshot) {
+  std::vector<int> reduced_offset(snapshot.num_nodes(), -1);
+  int dimension = 0;
+  for (int i = 0; i < snapshot.num_nodes(); ++i) {
+    if (!snapshot.is_fixed(i)) {
+      reduced_offset[i] = dimension;
+      dimension += kPoseTangentSize;
+    }
+  }
+  auto reduced = [&](int row) {
+    const int offset = reduced_offset[row / kPoseTangentSize];
+    return offset < 0 ? -1 : offset + row % kPoseTangentSize;
+  };
+  std::vector<Eigen::Triplet<double>> entries;
+  const Eigen::SparseMatrix<double>& lambda = snapshot.information();
+  for (int col = 0; col < lambda.outerSize(); ++col) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(lambda, col); it; ++it) {
+      if (reduced(it.row()) >= 0 && reduced(col) >= 0) {
+        entries.emplace_back(reduced(it.row()), reduced(col), it.value() + (it.row() == col));
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> lambda_r(dimension, dimension);
+  lambda_r.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> llt(
+      lambda_r);
+  EXPECT_EQ(llt.info(), Eigen::Success);
+  return llt.matrixL().nestedExpression().nonZeros();
+}
+
+// Ordering the graph of 6 × 6 blocks instead of the scalar matrix costs no fill: on a survey
+// mesh and on public pose graphs nnz(L) is within 5 % of scalar AMD's.
+TEST(CovarianceRecoveryTest, NodeBlockOrderingFillsLikeScalarAmd) {
+  std::vector<std::shared_ptr<const InformationSnapshot>> snapshots = {
+      BuildOrDie(SurveyMesh(30))};
+  for (const char* dataset : {"posegraphs/sphere2500.g2o", "posegraphs/parking-garage.g2o"}) {
+    const std::string path = testing::SharedDataFile(dataset);
+    if (path.empty()) {
+      std::printf("[ skipped  ] %s: shared data not found\n", dataset);
+      continue;
+    }
+    auto g2o = ReadG2oFile(path);
+    ASSERT_TRUE(g2o.ok()) << g2o.status().ToString();
+    auto graph = PoseGraphFromG2o(*g2o);
+    ASSERT_TRUE(graph.ok()) << graph.status().ToString();
+    auto snapshot = graph->TakeSnapshot();
+    ASSERT_TRUE(snapshot.ok()) << snapshot.status().ToString();
+    snapshots.push_back(*snapshot);
+  }
+  for (const auto& snapshot : snapshots) {
+    auto recovery = CovarianceRecovery::Create(snapshot);
+    ASSERT_TRUE(recovery.ok()) << recovery.status().ToString();
+    const std::int64_t scalar = ScalarAmdFactorNonZeros(*snapshot);
+    EXPECT_LE(recovery->FactorNonZeros(), 1.05 * scalar)
+        << snapshot->num_nodes() << " nodes: block " << recovery->FactorNonZeros()
+        << ", scalar " << scalar;
+    std::printf("%d nodes: nnz(L) %lld with node blocks, %lld with scalar AMD\n",
+                snapshot->num_nodes(), static_cast<long long>(recovery->FactorNonZeros()),
+                static_cast<long long>(scalar));
+  }
 }
 
 TEST(CovarianceRecoveryTest, FixedNodesHaveZeroCovariance) {

@@ -1,9 +1,9 @@
 // CovarianceRecovery: marginal covariances of a snapshot's poses by sparse Cholesky (CHOLMOD).
 //
 // Let Λ_r be the snapshot's Λ without the rows and columns of its fixed nodes (their poses are
-// constant, so their covariance is exactly zero). Create factorizes, with CHOLMOD's default
-// fill-reducing ordering P (AMD, or METIS when that is better) and its choice of simplicial or
-// supernodal method,
+// constant, so their covariance is exactly zero). Create factorizes, with a fill-reducing
+// ordering P from AMD on the graph of Λ_r's 6 × 6 node blocks (each node's columns stay together)
+// and CHOLMOD's choice of simplicial or supernodal method,
 //
 //   P Λ_r Pᵀ = L Lᵀ,   so   Σ = Λ_r⁻¹ = Pᵀ L⁻ᵀ L⁻¹ P.
 //
@@ -81,6 +81,11 @@ class CovarianceRecovery {
   // epsilon mean nearly singular (e.g. a graph component the gauge does not reach). 1 if every
   // node is fixed.
   double ReciprocalConditionEstimate() const;
+
+  // The number of non-zeros of L (diagonal included) that the symbolic analysis counted: the
+  // fill of the ordering, which sets the factor's memory and the cost of every solve. 0 if every
+  // node is fixed.
+  std::int64_t FactorNonZeros() const;
 
  private:
   struct Factorization;  // CHOLMOD's common workspace and factor (kept out of this header)
