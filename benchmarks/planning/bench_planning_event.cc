@@ -3,7 +3,7 @@
 // action and the predicted uncertainty — with the time budget as a flag.
 //
 //   bench_planning_event [--scenario=basin-band | --scenario_file=F] [--budget_ms=1000]
-//                        [--iterations=N] [--seed=1] [--json=OUT]
+//                        [--iterations=N] [--warm_start=0|1] [--seed=1] [--json=OUT]
 //
 // The survey is the one oasis_survey --strategy=proposed runs (examples/survey), so the events
 // are real: the snapshot, GP and link model of that moment of the mission. Time to best is when
@@ -30,6 +30,8 @@ DEFINE_string(scenario, "", "built-in scenario (default basin-band)");
 DEFINE_string(scenario_file, "", "a scenario file instead of --scenario");
 DEFINE_double(budget_ms, -1.0, "time budget per planning event, ms (default: the scenario's; 0: none)");
 DEFINE_int32(iterations, -1, "RRG iterations per event at most (default: the scenario's)");
+DEFINE_int32(warm_start, -1, "1: each event samples the previous event's best revisit first, 0: "
+             "not (default: the scenario's)");
 DEFINE_uint32(seed, 1, "seed of the survey and of the planner");
 DEFINE_int32(busy_threads, 0, "threads kept spinning during the survey (loads the other cores)");
 DEFINE_string(json, "", "write the events and the medians here (JSON)");
@@ -49,6 +51,7 @@ int Main() {
   if (!scenario.ok()) return Fail(1, scenario.status());
   if (FLAGS_budget_ms >= 0.0) scenario->budget_ms = FLAGS_budget_ms;
   if (FLAGS_iterations >= 0) scenario->iterations = FLAGS_iterations;
+  if (FLAGS_warm_start >= 0) scenario->warm_start = FLAGS_warm_start;
   auto simulator = survey::SurveySimulator::Create(*scenario, survey::Strategy::kProposed, FLAGS_seed);
   if (!simulator.ok()) return Fail(1, simulator.status());
   std::fprintf(stderr, "%s, seed %u: budget %.0f ms, at most %d iterations per event\n",
@@ -73,24 +76,30 @@ int Main() {
   if (!result.ok()) return Fail(2, result.status());
 
   const std::vector<PlanningEventRecord>& events = result->planning_events;
-  std::printf("%5s %8s %8s %11s %10s %6s %8s %8s %8s %12s %12s\n", "event", "keyframe", "path_m",
-              "propagated", "processed", "iters", "total_s", "best_s", "action", "predicted_U",
-              "actual_U");
-  std::vector<double> total, to_best, rates, overruns, iteration_seconds;
+  std::printf("%5s %8s %8s %11s %10s %6s %8s %8s %9s %8s %12s %12s\n", "event", "keyframe",
+              "path_m", "propagated", "processed", "iters", "total_s", "best_s", "best_iter",
+              "action", "predicted_U", "actual_U");
+  std::vector<double> total, to_best, iterations_to_best, rates, overruns, iteration_seconds;
   int timed_out = 0;
   for (size_t e = 0; e < events.size(); ++e) {
     const PlanningEventRecord& event = events[e];
     const bool revisit = event.action == "revisit";
     char to_best_text[32] = "-";
-    if (revisit) std::snprintf(to_best_text, sizeof(to_best_text), "%.3f", event.seconds_to_best);
-    std::printf("%5zu %8lld %8.1f %11ld %10ld %6d %8.3f %8s %8s %12.4e %12.4e\n", e + 1,
+    char iteration_text[32] = "-";
+    if (revisit) {
+      std::snprintf(to_best_text, sizeof(to_best_text), "%.3f", event.seconds_to_best);
+      std::snprintf(iteration_text, sizeof(iteration_text), "%d", event.iterations_to_best);
+    }
+    std::printf("%5zu %8lld %8.1f %11ld %10ld %6d %8.3f %8s %9s %8s %12.4e %12.4e\n", e + 1,
                 static_cast<long long>(event.keyframe), event.path_length,
                 event.candidates_propagated, event.candidates_processed, event.iterations,
-                event.total_seconds,
-                to_best_text,
-                event.action.c_str(), event.predicted_uncertainty, event.actual_uncertainty);
+                event.total_seconds, to_best_text, iteration_text, event.action.c_str(),
+                event.predicted_uncertainty, event.actual_uncertainty);
     total.push_back(event.total_seconds);
-    if (revisit) to_best.push_back(event.seconds_to_best);
+    if (revisit) {
+      to_best.push_back(event.seconds_to_best);
+      iterations_to_best.push_back(event.iterations_to_best);
+    }
     if (event.total_seconds > 0.0) rates.push_back(event.candidates_propagated / event.total_seconds);
     timed_out += event.timed_out ? 1 : 0;
     if (event.timed_out) overruns.push_back(event.total_seconds - 1e-3 * scenario->budget_ms);
@@ -98,10 +107,13 @@ int Main() {
   }
   const double median_total = survey::Median(total);
   const double median_to_best = survey::Median(to_best);
+  const double median_iterations_to_best = survey::Median(iterations_to_best);
   const double median_rate = survey::Median(rates);
   std::printf("%zu events (%d ended by the time budget, %zu revisits): median total %.3f s, "
-              "median time to best (revisits) %.3f s, median %.0f candidates propagated per s\n",
-              events.size(), timed_out, to_best.size(), median_total, median_to_best, median_rate);
+              "median time to best (revisits) %.3f s at iteration %.1f, median %.0f candidates "
+              "propagated per s\n",
+              events.size(), timed_out, to_best.size(), median_total, median_to_best,
+              median_iterations_to_best, median_rate);
 
   std::sort(overruns.begin(), overruns.end());
   if (!overruns.empty()) {
@@ -122,6 +134,8 @@ int Main() {
         .Key("iterations").Int(scenario->iterations)
         .Key("median_total_seconds").Double(median_total)
         .Key("median_seconds_to_best").Double(median_to_best)
+        .Key("median_iterations_to_best").Double(median_iterations_to_best)
+        .Key("warm_start").Int(scenario->warm_start)
         .Key("median_candidates_per_second").Double(median_rate)
         .Key("timed_out").Int(timed_out)
         .Key("busy_threads").Int(FLAGS_busy_threads)
@@ -138,6 +152,7 @@ int Main() {
           .Key("iterations").Int(event.iterations)
           .Key("total_seconds").Double(event.total_seconds)
           .Key("seconds_to_best").Double(event.action == "revisit" ? event.seconds_to_best : NAN)
+          .Key("iterations_to_best").Int(event.iterations_to_best)
           .Key("action").String(event.action)
           .Key("predicted_uncertainty").Double(event.predicted_uncertainty)
           .Key("actual_uncertainty").Double(event.actual_uncertainty)

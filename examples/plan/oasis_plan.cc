@@ -404,6 +404,7 @@ std::string PlanJson(const PlanResult& result, NodeId current, double current_un
       .Key("edges").Int(stats.edges)
       .Key("total_seconds").Double(stats.total_seconds)
       .Key("seconds_to_best").Double(stats.seconds_to_best)
+      .Key("iterations_to_best").Int(stats.iterations_to_best)
       .EndObject();
   json.EndObject();
   return json.str() + "\n";

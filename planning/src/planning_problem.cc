@@ -81,6 +81,12 @@ Status PlanningProblem::Validate() const {
       previous = lookahead[k].translation;
     }
     OASIS_RETURN_IF_ERROR(CheckPose(T_v_c, "PlanningProblem.T_v_c"));
+    for (size_t k = 0; k < first_samples.size(); ++k) {
+      if (!first_samples[k].allFinite()) {
+        return InvalidArgumentError("PlanningProblem.first_samples[" + std::to_string(k) +
+                                    "] is not finite");
+      }
+    }
     return region.Validate();
   }
   return InvalidArgumentError(message.str());

@@ -71,6 +71,8 @@ void RrgPlanner::Clear() {
   max_cost_ = 0.0;
   stats_ = PlannerStats();
   seconds_before_solve_ = 0.0;
+  first_samples_used_ = 0;
+  iteration_under_way_ = 0;
   rng_.seed(options_.seed);
 }
 
@@ -183,17 +185,34 @@ Status RrgPlanner::Iterate() {
   return ProcessQueue();
 }
 
-// Adds the vertex a uniform sample extends to and queues its connections to its near vertices.
-Status RrgPlanner::SampleVertex() {
+// Region coordinates of the next sample: the next of the problem's first samples that lies in
+// the region, else a uniform draw.
+Eigen::Vector2d RrgPlanner::NextSampleCoordinates() {
+  const SurveyRegion& region = problem_->region;
+  while (first_samples_used_ < problem_->first_samples.size()) {
+    const Eigen::Vector2d ab =
+        region.CoordinatesOf(problem_->first_samples[first_samples_used_++]);
+    if (ab.x() >= 0.0 && ab.x() <= region.length_u && ab.y() >= 0.0 && ab.y() <= region.length_v) {
+      return ab;
+    }
+  }
+  // v before u, in two statements: the order of the draws is fixed whatever the compiler.
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double b = unit(rng_) * region.length_v;
+  const double a = unit(rng_) * region.length_u;
+  return Eigen::Vector2d(a, b);
+}
+
+// Adds the vertex a sample extends to and queues its connections to its near vertices.
+Status RrgPlanner::SampleVertex() {
   const SurveyRegion& region = problem_->region;
   const Pose3& root = roadmap_.vertex(0).pose;
   // Samples keep the root's attitude and its offset from the region's plane (its depth, or its
   // stand-off from the hull).
   const Eigen::Vector2d root_ab = region.CoordinatesOf(root.translation);
   const Eigen::Vector3d offset = root.translation - region.PointAt(root_ab.x(), root_ab.y());
-  const Eigen::Vector3d sample =
-      region.PointAt(unit(rng_) * region.length_u, unit(rng_) * region.length_v) + offset;
+  const Eigen::Vector2d ab = NextSampleCoordinates();
+  const Eigen::Vector3d sample = region.PointAt(ab.x(), ab.y()) + offset;
 
   const int nearest = roadmap_.Nearest(sample);
   Eigen::Vector3d step = sample - roadmap_.vertex(nearest).pose.translation;
@@ -339,6 +358,7 @@ void RrgPlanner::UpdateBest(int index) {
   if (best_candidate_ >= 0 && !(key(candidate) < key(candidates_[best_candidate_]))) return;
   best_candidate_ = index;
   stats_.seconds_to_best = ElapsedSeconds();
+  stats_.iterations_to_best = iteration_under_way_;
 }
 
 StatusOr<double> RrgPlanner::ExpectedUncertainty(int index) const {
@@ -391,6 +411,12 @@ StatusOr<PlanResult> RrgPlanner::MakeResult(PlannerStatus status) const {
     }
     result.expected_registrations += information.expected_registrations();
   }
+  if (best_candidate_ >= 0) {
+    for (int e : candidates_.EdgesOf(best_candidate_)) {
+      const RoadmapEdge& edge = roadmap_.edge(e);
+      if (!edge.on_chain) result.best_revisit_waypoints.push_back(roadmap_.vertex(edge.to).pose.translation);
+    }
+  }
   result.predicted_uncertainty = selected_uncertainty;
   result.weighted_uncertainty = chosen.uncertainty;
   result.predicted_cost = selected_cost;
@@ -400,7 +426,10 @@ StatusOr<PlanResult> RrgPlanner::MakeResult(PlannerStatus status) const {
   result.stats.action = result.action;
   result.stats.predicted_uncertainty = selected_uncertainty;
   result.stats.predicted_length = chosen.path_length;
-  if (selected == explore_candidate_) result.stats.seconds_to_best = 0.0;
+  if (selected == explore_candidate_) {
+    result.stats.seconds_to_best = 0.0;
+    result.stats.iterations_to_best = 0;
+  }
   return result;
 }
 
@@ -419,20 +448,23 @@ StatusOr<PlanResult> RrgPlanner::Solve(const TerminationCondition& condition) {
     const Status initialized = Initialize();
     if (!initialized.ok()) return failed(initialized);
   }
-  int iterations = 0;
+  int iterations = 0;  // this call's; stats_.iterations counts the event's
   std::string reason;
   running_ = &running;
   while ((reason = running.Reason(iterations)).empty()) {
     const bool resuming = !pending_connections_.empty();  // finishes an interrupted iteration
+    iteration_under_way_ = stats_.iterations + (resuming ? 0 : 1);
     const Status iterated = Iterate();
     if (!iterated.ok()) {
       running_ = nullptr;
       return failed(iterated);
     }
-    if (!resuming) ++iterations;
+    if (!resuming) {
+      ++iterations;
+      ++stats_.iterations;
+    }
   }
   running_ = nullptr;
-  stats_.iterations += iterations;
   stats_.vertices = roadmap_.num_vertices();
   stats_.edges = roadmap_.num_edges();
   const PlannerStatus status = reason == "iterations"    ? PlannerStatus::kIterationsDone

@@ -93,6 +93,7 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   }
   OASIS_RETURN_IF_ERROR(settings.gp.Validate());
   OASIS_ASSIGN_OR_RETURN(settings.fit_gp, config.GetBool("fit_gp", settings.fit_gp));
+  OASIS_ASSIGN_OR_RETURN(settings.warm_start, config.GetBool("warm_start", settings.warm_start));
   OASIS_ASSIGN_OR_RETURN(settings.fit_gp_every, config.GetInt("fit_gp_every", settings.fit_gp_every));
   if (settings.fit_gp_every < 1) {
     return InvalidArgumentError("config key 'fit_gp_every' must be >= 1, got " +
@@ -143,6 +144,7 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   link_model_ = std::make_shared<LinkModel>();
   link_calibration_ = std::make_shared<LinkCalibration>();
   link_reliability_ = ProbabilityBins();
+  previous_best_revisit_.clear();
   return Status::Ok();
 }
 
@@ -268,12 +270,15 @@ StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(NodeId current_node,
 StatusOr<PlanResult> ActiveSlamPlugin::Plan(NodeId current_node,
                                             const std::vector<Pose3>& lookahead) {
   OASIS_ASSIGN_OR_RETURN(PlanningProblem problem, MakeProblem(current_node, lookahead));
+  if (settings_.warm_start) problem.first_samples = previous_best_revisit_;
   RrgPlanner planner(settings_.planner);
   OASIS_RETURN_IF_ERROR(planner.Setup(std::move(problem)));
   std::vector<TerminationCondition> budget;
   if (settings_.budget_ms > 0.0) budget.push_back(TerminationCondition::TimeBudgetMilliseconds(settings_.budget_ms));
   if (settings_.iterations > 0) budget.push_back(TerminationCondition::Iterations(settings_.iterations));
-  return planner.Solve(TerminationCondition::AnyOf(budget));
+  StatusOr<PlanResult> result = planner.Solve(TerminationCondition::AnyOf(budget));
+  if (result.ok()) previous_best_revisit_ = result->best_revisit_waypoints;
+  return result;
 }
 
 }  // namespace oasis

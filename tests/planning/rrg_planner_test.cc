@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <vector>
 
 #include "testing/survey_fixture.h"
 
@@ -33,6 +35,20 @@ double ExploreUncertainty(const PlanningProblem& problem) {
   auto result = planner.Solve(TerminationCondition::Iterations(1));
   EXPECT_TRUE(result.ok());
   return result.ok() ? result->explore_uncertainty : 0.0;
+}
+
+// U_upper just below exploring's U, where revisits pay.
+RrgPlannerOptions NearThresholdOptions(const PlanningProblem& problem) {
+  RrgPlannerOptions options = SmallEventOptions();
+  options.uncertainty_threshold = 0.9 * ExploreUncertainty(problem);
+  return options;
+}
+
+StatusOr<PlanResult> Plan(const RrgPlannerOptions& options, const PlanningProblem& problem,
+                          int iterations) {
+  RrgPlanner planner(options);
+  OASIS_RETURN_IF_ERROR(planner.Setup(problem));
+  return planner.Solve(TerminationCondition::Iterations(iterations));
 }
 
 TEST(RrgPlannerTest, SolveBeforeSetupIsAFailedPrecondition) {
@@ -224,11 +240,8 @@ TEST(RrgPlannerTest, InterruptedSlicesGoOnWhereTheyStopped) {
 
 TEST(RrgPlannerTest, RevisitsThroughTheSalientRegionNearTheThreshold) {
   auto fixture = MakeSurveyFixture();
-  RrgPlannerOptions options = SmallEventOptions();
-  options.uncertainty_threshold = 0.9 * ExploreUncertainty(fixture->problem);
-  RrgPlanner planner(options);
-  ASSERT_TRUE(planner.Setup(fixture->problem).ok());
-  auto result = planner.Solve(TerminationCondition::Iterations(30));
+  const RrgPlannerOptions options = NearThresholdOptions(fixture->problem);
+  auto result = Plan(options, fixture->problem, 30);
   ASSERT_TRUE(result.ok()) << result.status().ToString();
   SCOPED_TRACE(result->stats.ToString());
   EXPECT_EQ(result->action, PlanAction::kRevisit);
@@ -244,6 +257,61 @@ TEST(RrgPlannerTest, RevisitsThroughTheSalientRegionNearTheThreshold) {
   ASSERT_FALSE(result->revisit_path.empty());
   EXPECT_LT((result->revisit_path.back().translation - fixture->keyframes.back().translation).norm(),
             1e-9);
+}
+
+// The problem's first samples are sampled before the random ones, in order; one outside the
+// region is skipped.
+TEST(RrgPlannerTest, FirstSamplesComeBeforeRandomSamples) {
+  auto fixture = MakeSurveyFixture();
+  PlanningProblem problem = fixture->problem;
+  const Eigen::Vector3d root = fixture->keyframes.back().translation;
+  const Eigen::Vector3d inside = root - 1.0 * problem.region.axis_u;  // within max_edge_length
+  const Eigen::Vector3d outside = problem.region.origin - 50.0 * problem.region.axis_u;
+  problem.first_samples = {outside, inside};
+  RrgPlanner planner(SmallEventOptions());
+  ASSERT_TRUE(planner.Setup(problem).ok());
+  ASSERT_TRUE(planner.Solve(TerminationCondition::Iterations(1)).ok());
+  const int first_sampled = 1 + static_cast<int>(problem.lookahead.size());
+  ASSERT_GT(planner.roadmap().num_vertices(), first_sampled);
+  EXPECT_LT((planner.roadmap().vertex(first_sampled).pose.translation - inside).norm(), 1e-9);
+
+  problem.first_samples = {Eigen::Vector3d(std::nan(""), 0.0, 0.0)};
+  const Status invalid = planner.Setup(problem);
+  EXPECT_EQ(invalid.code(), StatusCode::kInvalidArgument);
+  EXPECT_TRUE(Contains(invalid.message(), "first_samples[0]")) << invalid.message();
+}
+
+// An event's best revisit, handed to the next event as its first samples, is found again in the
+// first iterations (the warm start the plugin's warm_start does between events).
+TEST(RrgPlannerTest, TheBestRevisitsWaypointsWarmStartTheNextEvent) {
+  auto fixture = MakeSurveyFixture();
+  const RrgPlannerOptions options = NearThresholdOptions(fixture->problem);
+  auto best = Plan(options, fixture->problem, 30);
+  ASSERT_TRUE(best.ok()) << best.status().ToString();
+  ASSERT_EQ(best->action, PlanAction::kRevisit);
+  const std::vector<Eigen::Vector3d>& waypoints = best->best_revisit_waypoints;
+  ASSERT_FALSE(waypoints.empty());
+  for (const Eigen::Vector3d& waypoint : waypoints) {  // they are on the selected revisit
+    double nearest = INFINITY;
+    for (const Pose3& pose : best->revisit_path) {
+      nearest = std::min(nearest, (pose.translation - waypoint).norm());
+    }
+    EXPECT_LT(nearest, 1e-9);
+  }
+
+  const int iterations = static_cast<int>(waypoints.size());
+  PlanningProblem next = fixture->problem;
+  next.first_samples = waypoints;
+  double cost[2];  // after `iterations` iterations: cold, warm
+  for (int warm = 0; warm < 2; ++warm) {
+    auto result = Plan(options, warm ? next : fixture->problem, iterations);
+    ASSERT_TRUE(result.ok()) << result.status().ToString();
+    cost[warm] = result->predicted_cost;
+  }
+  SCOPED_TRACE(::testing::Message() << waypoints.size() << " waypoints; cold " << cost[0]
+                                    << ", warm " << cost[1] << ", 30 iterations " << best->predicted_cost);
+  EXPECT_LT(cost[1], cost[0]);
+  EXPECT_LE(cost[1], best->predicted_cost * (1.0 + 1e-9));
 }
 
 TEST(RrgPlannerTest, ReducedAndReferenceEvaluatorsGiveTheSamePlan) {

@@ -129,6 +129,13 @@ TEST(ActiveSlamPluginTest, BadConfigNamesTheKey) {
   auto lanes = PluginConfig::Parse("survey_plane = vertical_lanes\nmin_link_age = 12\n");
   ASSERT_TRUE(lanes.ok());
   EXPECT_TRUE(plugin.Initialize(*lanes).ok());
+  auto warm = PluginConfig::Parse("warm_start = yes\n");
+  ASSERT_TRUE(warm.ok());
+  EXPECT_TRUE(plugin.Initialize(*warm).ok());
+  auto sometimes = PluginConfig::Parse("warm_start = sometimes\n");
+  ASSERT_TRUE(sometimes.ok());
+  const Status bad_warm = plugin.Initialize(*sometimes);
+  EXPECT_NE(bad_warm.message().find("warm_start"), std::string::npos) << bad_warm.message();
   auto refit = PluginConfig::Parse("fit_gp_every = 0\n");
   ASSERT_TRUE(refit.ok());
   const Status bad_refit = plugin.Initialize(*refit);

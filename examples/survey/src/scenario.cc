@@ -99,7 +99,8 @@ Status Scenario::Validate() const {
              min_link_probability >= 0.0 && min_link_probability <= 1.0, "in [0, 1]")
       .Check("iterations", iterations, iterations >= 1, ">= 1")
       .Check("budget_ms", budget_ms, budget_ms >= 0.0, ">= 0")
-      .Check("gp_refit_every", gp_refit_every, gp_refit_every >= 1, ">= 1");
+      .Check("gp_refit_every", gp_refit_every, gp_refit_every >= 1, ">= 1")
+      .Check("warm_start", warm_start, warm_start == 0 || warm_start == 1, "0 or 1");
   for (int i = 0; i < 6; ++i) {
     c.Check("odometry_sigma", odometry_sigma[i], odometry_sigma[i] > 0.0, "> 0 (all six)");
   }

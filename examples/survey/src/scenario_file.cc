@@ -81,6 +81,7 @@ const std::vector<Key>& Keys() {
       Integer("iterations", &Scenario::iterations),
       Real("budget_ms", &Scenario::budget_ms),
       Integer("gp_refit_every", &Scenario::gp_refit_every),
+      Integer("warm_start", &Scenario::warm_start),
   };
   return keys;
 }

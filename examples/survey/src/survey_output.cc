@@ -141,6 +141,7 @@ std::string SummaryJson(const SurveyResult& result) {
     json.Key("timed_out").Bool(e.timed_out);
     json.Key("total_seconds").Double(e.total_seconds);
     json.Key("seconds_to_best").Double(e.seconds_to_best);
+    json.Key("iterations_to_best").Int(e.iterations_to_best);
     json.Key("action").String(e.action);
     json.Key("fallback_reason").String(e.fallback_reason);
     json.Key("predicted_uncertainty").Double(e.predicted_uncertainty);

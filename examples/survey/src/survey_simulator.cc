@@ -154,6 +154,7 @@ Status SurveySimulator::Impl::SetUpPlugin() {
       {"trackline_spacing", ExactNumber(s.trackline_spacing)},
       {"survey_plane", plane_name},
       {"fit_gp_every", std::to_string(s.gp_refit_every)},
+      {"warm_start", std::to_string(s.warm_start)},
       {"footprint", ExactNumber(s.footprint)},
       // SLAM tries no registration within 2·footprint of path back (SlamSession::ProposeLinks).
       {"min_link_age", ExactNumber(2.0 * s.footprint / s.speed)},
@@ -457,6 +458,7 @@ Status SurveySimulator::Impl::PlanProposed(NodeId current) {
   event.timed_out = plan->status == PlannerStatus::kTimeout;
   event.total_seconds = plan->stats.total_seconds;
   event.seconds_to_best = plan->stats.seconds_to_best;
+  event.iterations_to_best = plan->stats.iterations_to_best;
   event.action = ToString(plan->action);
   event.predicted_uncertainty = plan->predicted_uncertainty;
   event.predicted_length = plan->predicted_length;

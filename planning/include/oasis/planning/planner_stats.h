@@ -16,6 +16,9 @@ struct PlannerStats {
   int edges = 0;
   double total_seconds = 0.0;           // steady clock, the whole event
   double seconds_to_best = 0.0;         // until the selected path was found
+  // The sampling iteration that found it, counted from 1 (0 when exploring): unlike the
+  // seconds, the same on every machine for the same seed.
+  int iterations_to_best = 0;
   // Where the event's time went (steady clock): Setup (the snapshot's factorization), the
   // roadmap's edges (link proposals and their information), the prior covariances of the
   // keyframes the edges register with, and the candidates' evaluations. Setup is not part of

@@ -70,6 +70,13 @@ struct PlanningProblem {
   double depth_information = 0.0;
   Eigen::Matrix2d attitude_information = Eigen::Matrix2d::Zero();
 
+  // Positions the planner samples before its random samples, one per iteration, in order (e.g.
+  // the previous event's best revisit, PlanResult::best_revisit_waypoints), so that a revisit
+  // that was good a few metres ago is in the roadmap from the start. A position is moved into
+  // the root's survey plane like a random sample; one outside the region is skipped. Empty by
+  // default.
+  std::vector<Eigen::Vector3d> first_samples;
+
   // Names the first invalid field: missing snapshot/models, no gauge, current node not in the
   // snapshot, empty look-ahead, non-finite poses, invalid region or noise models.
   Status Validate() const;

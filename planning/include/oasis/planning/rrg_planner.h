@@ -109,6 +109,10 @@ struct PlanResult {
   double explore_uncertainty = 0.0;    // U (as predicted_uncertainty) and C of continuing to explore
   double explore_cost = 0.0;
   double expected_registrations = 0.0; // Σ P_L along the selected path
+  // The roadmap vertices off the look-ahead chain of the event's best revisit, in path order,
+  // whether or not it was selected (empty when no revisit reached the goal): the next event's
+  // PlanningProblem::first_samples.
+  std::vector<Eigen::Vector3d> best_revisit_waypoints;
   PlannerStats stats;
 };
 
@@ -138,6 +142,7 @@ class RrgPlanner {
   Status Initialize();
   Status Iterate();
   Status SampleVertex();
+  Eigen::Vector2d NextSampleCoordinates();
   Status Connect(int from, int to, bool on_chain);
   Status ProcessQueue();
   Status Propagate(int candidate, int edge);
@@ -161,6 +166,8 @@ class RrgPlanner {
   // Per candidate: its reduced state (kReduced only).
   std::vector<std::shared_ptr<const ReducedPathState>> states_;
   std::mt19937 rng_;
+  size_t first_samples_used_ = 0;  // PlanningProblem::first_samples taken so far
+  int iteration_under_way_ = 0;    // counted from 1 over the event (PlannerStats::iterations_to_best)
 
   Roadmap roadmap_;
   CandidateTree candidates_;

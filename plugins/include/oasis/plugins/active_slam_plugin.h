@@ -19,7 +19,8 @@
 //   planner: alpha [0.9], threshold (U_upper) [0.01], d_upper [40], beta [20], max_edge [2],
 //            near_radius [3], spacing (Δd) [0.5], links (n_plink) [2], min_link_probability [0.1],
 //            expected_uncertainty_samples (E[U] over registration outcomes; 0: the P_L-weighted
-//            U, docs/predictions.md) [64], seed [1]
+//            U, docs/predictions.md) [64], seed [1], warm_start (sample the previous event's
+//            best revisit waypoints first) [false]
 //   budget:  budget_ms [1000] (0: none), iterations [0] (0: none) — at least one must be set
 //   GP:      trackline_spacing (Δh) [2], survey_heading (rad) [0],
 //            survey_plane (horizontal: seafloor | vertical: hull, horizontal tracklines |
@@ -100,6 +101,7 @@ class ActiveSlamPlugin final : public Plugin {
     SaliencyGpOptions gp;
     bool fit_gp = true;
     int fit_gp_every = 1;
+    bool warm_start = false;
     double footprint = 1.5;
     double min_link_age = 0.0;
     Matrix6d odometry_information = Matrix6d::Identity();
@@ -117,6 +119,7 @@ class ActiveSlamPlugin final : public Plugin {
   ProbabilityBins link_reliability_;
   std::shared_ptr<const SaliencyGp> saliency_;
   std::shared_ptr<const InformationSnapshot> snapshot_;
+  std::vector<Eigen::Vector3d> previous_best_revisit_;  // the last event's, for warm_start
   SaliencyGpOptions fitted_gp_options_;  // the last fitted hyperparameters (settings_.gp before)
   int snapshots_seen_ = 0;
 };

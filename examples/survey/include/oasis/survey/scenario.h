@@ -108,6 +108,8 @@ struct Scenario {
   int iterations = 200;            // RRG iterations per event, ≥ 1 (the deterministic budget)
   double budget_ms = 1000.0;       // time cap per event, ms, ≥ 0 (0: none)
   int gp_refit_every = 5;          // refit the GP's hyperparameters every N snapshots, ≥ 1
+  // 1: each event samples the previous event's best revisit first (PlanningProblem::first_samples).
+  int warm_start = 0;              // 0 or 1
 
   // The chart's tracklines: their v coordinates (0, Δh, … ≤ length_v + 1e-9).
   std::vector<double> TracklineOffsets() const;

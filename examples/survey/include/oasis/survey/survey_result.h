@@ -85,6 +85,7 @@ struct PlanningEventRecord {
   bool timed_out = false;            // the time cap ended the event (not the iteration budget)
   double total_seconds = 0.0;
   double seconds_to_best = 0.0;
+  int iterations_to_best = 0;        // the iteration that found the selected revisit (0: explore)
   std::string action;                // "explore" | "revisit"
   // Why the event could not plan and explored instead (the snapshot, the plugin or the planner
   // failed; the survey goes on); empty when it planned. Predictions are NaN then.
