@@ -191,24 +191,37 @@ StatusOr<EdgeInformation> AssembleEdge(const Pose3& tail, std::vector<Pose3> pos
   return edge;
 }
 
+Status CheckEdgeEnds(double length, double spacing) {
+  if (spacing > 0.0 && length > 1e-9) return Status::Ok();
+  std::ostringstream message;
+  message << "edge needs distinct end poses and a positive spacing (length " << length
+          << ", spacing " << spacing << ")";
+  return InvalidArgumentError(message.str());
+}
+
 }  // namespace
 
 StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3& head,
                                                  double spacing, const PlanningProblem& problem,
                                                  const LinkProposer& proposer) {
   const double length = (head.translation - tail.translation).norm();
-  if (!(spacing > 0.0) || !(length > 1e-9)) {
-    std::ostringstream message;
-    message << "edge needs distinct end poses and a positive spacing (length " << length
-            << ", spacing " << spacing << ")";
-    return InvalidArgumentError(message.str());
-  }
+  OASIS_RETURN_IF_ERROR(CheckEdgeEnds(length, spacing));
   std::vector<Pose3> poses = InterpolatePoses(tail, head, spacing);
   std::vector<std::vector<ProposedLink>> links(poses.size());
   for (size_t k = 0; k < poses.size(); ++k) {
     OASIS_ASSIGN_OR_RETURN(links[k], proposer.Propose(poses[k]));
   }
   return AssembleEdge(tail, std::move(poses), length, links, problem);
+}
+
+StatusOr<EdgeInformation> ComputeEdgeWithoutRegistrations(const Pose3& tail, const Pose3& head,
+                                                          double spacing,
+                                                          const PlanningProblem& problem) {
+  const double length = (head.translation - tail.translation).norm();
+  OASIS_RETURN_IF_ERROR(CheckEdgeEnds(length, spacing));
+  std::vector<Pose3> poses = InterpolatePoses(tail, head, spacing);
+  const std::vector<std::vector<ProposedLink>> no_links(poses.size());
+  return AssembleEdge(tail, std::move(poses), length, no_links, problem);
 }
 
 StatusOr<EdgeInformation> EdgeWithOutcomes(const EdgeInformation& edge,

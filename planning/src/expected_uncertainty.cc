@@ -18,9 +18,14 @@ struct LinkSlot {
   double probability;
 };
 
-// U of one outcome: the edges with links get their outcome re-assembled, the others are used as
-// they are.
-StatusOr<double> OutcomeUncertainty(const PathEvaluator& evaluator,
+// U of one outcome, and Ū_H after it when there is a horizon: the edges with links get their
+// outcome re-assembled, the others are used as they are.
+struct OutcomeScores {
+  double uncertainty = 0.0;
+  double horizon = 0.0;
+};
+
+StatusOr<OutcomeScores> OutcomeUncertainty(const HorizonUtility* horizon,const PathEvaluator& evaluator,
                                     const std::vector<const EdgeInformation*>& path,
                                     const std::vector<LinkSlot>& slots,
                                     const std::vector<bool>& outcome,
@@ -43,7 +48,12 @@ StatusOr<double> OutcomeUncertainty(const PathEvaluator& evaluator,
     sampled[e] = &assembled.back();
   }
   OASIS_ASSIGN_OR_RETURN(const PathUncertainty uncertainty, evaluator.Evaluate(sampled));
-  return uncertainty.uncertainty;
+  OutcomeScores scores;
+  scores.uncertainty = uncertainty.uncertainty;
+  if (horizon != nullptr) {
+    OASIS_ASSIGN_OR_RETURN(scores.horizon, horizon->MeanUncertainty(uncertainty.covariance));
+  }
+  return scores;
 }
 
 }  // namespace
@@ -83,9 +93,11 @@ StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
         outcome[i] = (mask >> i) & 1;
         weight *= outcome[i] ? slots[i].probability : 1.0 - slots[i].probability;
       }
-      OASIS_ASSIGN_OR_RETURN(const double u,
-                             OutcomeUncertainty(evaluator, path, slots, outcome, problem));
-      result.expected += weight * u;
+      OASIS_ASSIGN_OR_RETURN(
+          const OutcomeScores u,
+          OutcomeUncertainty(options.horizon, evaluator, path, slots, outcome, problem));
+      result.expected += weight * u.uncertainty;
+      result.expected_horizon += weight * u.horizon;
       ++result.evaluations;
     }
     return result;
@@ -100,17 +112,20 @@ StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
     std::iota(permutation.begin(), permutation.end(), 0);
     std::shuffle(permutation.begin(), permutation.end(), rng);
   }
-  double sum = 0.0;
+  double sum = 0.0, horizon_sum = 0.0;
   for (int s = 0; s < samples; ++s) {
     for (int i = 0; i < n; ++i) {
       outcome[i] = (strata[i][s] + uniform(rng)) / samples < slots[i].probability;
     }
-    OASIS_ASSIGN_OR_RETURN(const double u,
-                           OutcomeUncertainty(evaluator, path, slots, outcome, problem));
-    sum += u;
+    OASIS_ASSIGN_OR_RETURN(
+        const OutcomeScores u,
+        OutcomeUncertainty(options.horizon, evaluator, path, slots, outcome, problem));
+    sum += u.uncertainty;
+    horizon_sum += u.horizon;
     ++result.evaluations;
   }
   result.expected = sum / samples;
+  result.expected_horizon = horizon_sum / samples;
   return result;
 }
 

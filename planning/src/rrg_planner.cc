@@ -41,6 +41,9 @@ Status RrgPlannerOptions::Validate() const {
   if (expected_uncertainty_samples < 0 || expected_uncertainty_samples > 1000000) {
     return invalid("expected_uncertainty_samples", expected_uncertainty_samples, "in [0, 1e6]");
   }
+  if (!(horizon_length >= 0.0 && std::isfinite(horizon_length))) {
+    return invalid("horizon_length", horizon_length, "finite and >= 0");
+  }
   return Status::Ok();
 }
 
@@ -58,6 +61,7 @@ RrgPlanner::RrgPlanner(RrgPlannerOptions options) : options_(options), rng_(opti
 void RrgPlanner::Clear() {
   problem_.reset();
   proposer_.reset();
+  horizon_.reset();
   covariance_.reset();
   reference_.reset();
   reduced_.reset();
@@ -108,6 +112,12 @@ Status RrgPlanner::Setup(PlanningProblem problem) {
                                                           options_.utility));
     reference_ = std::make_unique<ReferencePathEvaluator>(std::move(evaluator));
   }
+  if (options_.horizon_length > 0.0) {
+    OASIS_ASSIGN_OR_RETURN(HorizonUtility horizon,
+                           HorizonUtility::Create(*problem_copy, options_.horizon_length,
+                                                  options_.utility));
+    horizon_ = std::make_unique<HorizonUtility>(std::move(horizon));
+  }
   problem_ = std::move(problem_copy);
   covariance_ = std::move(covariance_ptr);
   proposer_ = std::make_unique<LinkProposer>(std::move(proposer));
@@ -151,8 +161,8 @@ Status RrgPlanner::Initialize() {
   OASIS_ASSIGN_OR_RETURN(const PathUncertainty at_root,
                          reduced_ != nullptr ? reduced_->Uncertainty(*states_.front())
                                              : reference_->Evaluate({}));
-  root.uncertainty = at_root.uncertainty;
-  root.cost = Cost(root.uncertainty, 0.0);
+  root.uncertainty = root.score = at_root.uncertainty;
+  root.cost = Cost(root.score, 0.0);
   roadmap_.mutable_vertex(0).candidates.push_back(candidates_.Add(root));
   for (size_t k = 0; k < problem_->lookahead.size(); ++k) {
     const int vertex = roadmap_.AddVertex(problem_->lookahead[k], static_cast<int>(k) + 1);
@@ -279,8 +289,12 @@ Status RrgPlanner::Propagate(int parent_index, int edge_index) {
   auto evaluated = Evaluate(index);
   stats_.evaluation_seconds += SecondsSince(start);
   if (!evaluated.ok()) return evaluated.status().WithContext("evaluating a candidate path");
-  candidates_[index].uncertainty = evaluated->uncertainty;
-  candidates_[index].cost = Cost(evaluated->uncertainty, child.revisit_distance);
+  Candidate& added = candidates_[index];
+  added.uncertainty = added.score = evaluated->uncertainty;
+  if (horizon_ != nullptr && added.vertex == goal_vertex_) {  // back on the nominal policy
+    OASIS_ASSIGN_OR_RETURN(added.score, horizon_->MeanUncertainty(evaluated->covariance));
+  }
+  added.cost = Cost(added.score, child.revisit_distance);
   if (!AdmitAtVertex(index)) {
     candidates_[index].pruned = true;
     if (reduced_ != nullptr) states_[index].reset();  // a pruned candidate is never extended
@@ -315,14 +329,14 @@ bool RrgPlanner::AdmitAtVertex(int index) {
   if (options_.prune_dominated && !candidate.explores()) {
     for (int other : vertex.candidates) {
       const Candidate& existing = candidates_[other];
-      if (!existing.pruned && existing.uncertainty <= candidate.uncertainty &&
+      if (!existing.pruned && existing.score <= candidate.score &&
           existing.revisit_distance <= candidate.revisit_distance) {
         return false;
       }
     }
     for (int other : vertex.candidates) {
       Candidate& existing = candidates_[other];
-      if (!existing.pruned && !existing.explores() && candidate.uncertainty <= existing.uncertainty &&
+      if (!existing.pruned && !existing.explores() && candidate.score <= existing.score &&
           candidate.revisit_distance <= existing.revisit_distance) {
         existing.pruned = true;
         if (reduced_ != nullptr) states_[other].reset();
@@ -361,41 +375,51 @@ void RrgPlanner::UpdateBest(int index) {
   stats_.iterations_to_best = iteration_under_way_;
 }
 
-StatusOr<double> RrgPlanner::ExpectedUncertainty(int index) const {
-  if (options_.expected_uncertainty_samples == 0) return candidates_[index].uncertainty;
+StatusOr<RrgPlanner::ExpectedScores> RrgPlanner::ExpectedUncertainty(int index) const {
+  if (options_.expected_uncertainty_samples == 0) {
+    return ExpectedScores{candidates_[index].uncertainty, candidates_[index].score};
+  }
   std::vector<const EdgeInformation*> path;
   for (int e : candidates_.EdgesOf(index)) path.push_back(&roadmap_.edge(e).information);
   ExpectedUncertaintyOptions expectation;
   expectation.max_samples = options_.expected_uncertainty_samples;
   expectation.seed = options_.seed;
+  expectation.horizon = horizon_.get();
   const PathEvaluator& evaluator =
       reduced_ != nullptr ? static_cast<const PathEvaluator&>(*reduced_) : *reference_;
   OASIS_ASSIGN_OR_RETURN(const ExpectedUncertaintyResult expected,
                          ExpectedPathUncertainty(evaluator, path, *problem_, expectation));
-  return expected.expected;
+  return ExpectedScores{expected.expected,
+                        horizon_ != nullptr ? expected.expected_horizon : expected.expected};
 }
 
 StatusOr<PlanResult> RrgPlanner::MakeResult(PlannerStatus status) const {
   PlanResult result;
   result.status = status;
   const Candidate& explore = candidates_[explore_candidate_];
-  OASIS_ASSIGN_OR_RETURN(result.explore_uncertainty, ExpectedUncertainty(explore_candidate_));
-  result.explore_cost = Cost(result.explore_uncertainty, explore.revisit_distance);
-  // Step 2: revisit only if it beats exploring, both scored by their expected U.
+  OASIS_ASSIGN_OR_RETURN(const ExpectedScores exploring, ExpectedUncertainty(explore_candidate_));
+  result.explore_uncertainty = exploring.uncertainty;
+  result.explore_cost = Cost(exploring.score, explore.revisit_distance);
+  // Step 2: revisit only if it beats exploring, both scored by their expected U (or Ū_H).
   int selected = explore_candidate_;
-  double selected_uncertainty = result.explore_uncertainty;
+  ExpectedScores selected_scores = exploring;
   double selected_cost = result.explore_cost;
   if (best_candidate_ >= 0) {
-    OASIS_ASSIGN_OR_RETURN(const double revisit_uncertainty, ExpectedUncertainty(best_candidate_));
+    OASIS_ASSIGN_OR_RETURN(const ExpectedScores revisiting, ExpectedUncertainty(best_candidate_));
     const double revisit_cost =
-        Cost(revisit_uncertainty, candidates_[best_candidate_].revisit_distance);
+        Cost(revisiting.score, candidates_[best_candidate_].revisit_distance);
     if (revisit_cost < result.explore_cost) {
       selected = best_candidate_;
-      selected_uncertainty = revisit_uncertainty;
+      selected_scores = revisiting;
       selected_cost = revisit_cost;
       result.action = PlanAction::kRevisit;
     }
   }
+  if (horizon_ != nullptr) {
+    result.horizon_uncertainty = selected_scores.score;
+    result.explore_horizon_uncertainty = exploring.score;
+  }
+  const double selected_uncertainty = selected_scores.uncertainty;
   const Candidate& chosen = candidates_[selected];
   const std::vector<int> edges = candidates_.EdgesOf(selected);
   int last_revisit_edge = -1;

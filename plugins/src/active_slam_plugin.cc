@@ -63,6 +63,7 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
                          config.GetDouble("min_link_probability", o.min_link_probability));
   OASIS_ASSIGN_OR_RETURN(o.expected_uncertainty_samples,
                          config.GetInt("expected_uncertainty_samples", o.expected_uncertainty_samples));
+  OASIS_ASSIGN_OR_RETURN(o.horizon_length, config.GetDouble("horizon", o.horizon_length));
   OASIS_ASSIGN_OR_RETURN(const int seed, config.GetInt("seed", static_cast<int>(o.seed)));
   o.seed = static_cast<std::uint32_t>(seed);
   OASIS_RETURN_IF_ERROR(o.Validate());

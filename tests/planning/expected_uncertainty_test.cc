@@ -110,15 +110,19 @@ TEST(ExpectedPathUncertaintyTest, EnumerationIsTheExpectationOverOutcomes) {
   ASSERT_LE(n, 8);
   const PlanningProblem& problem = s.fixture->problem;
 
+  // E[Ū_H] over the same outcomes rides along (HorizonUtility on each outcome's Σ).
+  auto horizon = HorizonUtility::Create(problem, 3.0, UtilityCriterion::kDeterminant);
+  ASSERT_TRUE(horizon.ok());
   ExpectedUncertaintyOptions options;
   options.max_samples = 1 << n;
+  options.horizon = &horizon.value();
   auto expected = ExpectedPathUncertainty(*s.reduced, path, problem, options);
   ASSERT_TRUE(expected.ok()) << expected.status().ToString();
   EXPECT_TRUE(expected->exact);
   EXPECT_EQ(expected->uncertain_links, n);
   EXPECT_EQ(expected->evaluations, 1 << n);
 
-  double sum = 0.0;
+  double sum = 0.0, horizon_sum = 0.0;
   for (int mask = 0; mask < (1 << n); ++mask) {
     std::vector<EdgeInformation> outcome;
     double weight = 1.0;
@@ -136,8 +140,13 @@ TEST(ExpectedPathUncertaintyTest, EnumerationIsTheExpectationOverOutcomes) {
     auto u = s.reference->Evaluate(Pointers(outcome));
     ASSERT_TRUE(u.ok());
     sum += weight * u->uncertainty;
+    auto mean = horizon->MeanUncertainty(u->covariance);
+    ASSERT_TRUE(mean.ok());
+    horizon_sum += weight * *mean;
   }
   EXPECT_NEAR(expected->expected, sum, 1e-9 * sum);
+  EXPECT_NEAR(expected->expected_horizon, horizon_sum, 1e-9 * horizon_sum);
+  EXPECT_GT(expected->expected_horizon, expected->expected);
 
   auto weighted = s.reference->Evaluate(path);
   ASSERT_TRUE(weighted.ok());

@@ -65,6 +65,11 @@ TEST(RrgPlannerTest, InvalidOptionsAndProblemsNameTheField) {
   const Status alpha = bad_options.Setup(fixture->problem);
   EXPECT_TRUE(Contains(alpha.message(), "alpha") && Contains(alpha.message(), "1.5"))
       << alpha.message();
+  options = RrgPlannerOptions();
+  options.horizon_length = -2.0;
+  const Status horizon = RrgPlanner(options).Setup(fixture->problem);
+  EXPECT_TRUE(Contains(horizon.message(), "horizon_length") && Contains(horizon.message(), "-2"))
+      << horizon.message();
 
   RrgPlanner planner;
   PlanningProblem no_lookahead = fixture->problem;
@@ -312,6 +317,34 @@ TEST(RrgPlannerTest, TheBestRevisitsWaypointsWarmStartTheNextEvent) {
                                     << ", warm " << cost[1] << ", 30 iterations " << best->predicted_cost);
   EXPECT_LT(cost[1], cost[0]);
   EXPECT_LE(cost[1], best->predicted_cost * (1.0 + 1e-9));
+}
+
+// With a horizon, the candidates back on the nominal policy are scored by Ū_H, the mean U over
+// the exploration after them (HorizonUtility): the costs the result reports are C = α Ū_H/U_upper
+// + (1 − α) d/d_upper, and over new ground Ū_H is above U at the path's end.
+TEST(RrgPlannerTest, AHorizonScoresTheExplorationAfterThePath) {
+  auto fixture = MakeSurveyFixture();
+  RrgPlannerOptions options = NearThresholdOptions(fixture->problem);
+  auto without = Plan(options, fixture->problem, 30);
+  ASSERT_TRUE(without.ok()) << without.status().ToString();
+  EXPECT_EQ(without->horizon_uncertainty, 0.0);
+  EXPECT_EQ(without->explore_horizon_uncertainty, 0.0);
+
+  options.horizon_length = 5.0;
+  auto with = Plan(options, fixture->problem, 30);
+  ASSERT_TRUE(with.ok()) << with.status().ToString();
+  SCOPED_TRACE(with->stats.ToString());
+  const double a = options.alpha, u_upper = options.uncertainty_threshold;
+  // Exploring is the same path either way: the same U at its end, scored over the horizon.
+  EXPECT_NEAR(with->explore_uncertainty, without->explore_uncertainty,
+              1e-12 * without->explore_uncertainty);
+  EXPECT_GT(with->explore_horizon_uncertainty, with->explore_uncertainty);
+  EXPECT_NEAR(with->explore_cost, a * with->explore_horizon_uncertainty / u_upper, 1e-12);
+  EXPECT_NEAR(with->predicted_cost,
+              a * with->horizon_uncertainty / u_upper +
+                  (1.0 - a) * with->revisit_distance / options.max_revisit_distance,
+              1e-12);
+  EXPECT_LE(with->predicted_cost, with->explore_cost);
 }
 
 TEST(RrgPlannerTest, ReducedAndReferenceEvaluatorsGiveTheSamePlan) {

@@ -155,6 +155,7 @@ Status SurveySimulator::Impl::SetUpPlugin() {
       {"survey_plane", plane_name},
       {"fit_gp_every", std::to_string(s.gp_refit_every)},
       {"warm_start", std::to_string(s.warm_start)},
+      {"horizon", ExactNumber(s.horizon)},
       {"footprint", ExactNumber(s.footprint)},
       // SLAM tries no registration within 2·footprint of path back (SlamSession::ProposeLinks).
       {"min_link_age", ExactNumber(2.0 * s.footprint / s.speed)},

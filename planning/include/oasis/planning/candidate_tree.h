@@ -14,6 +14,8 @@ struct Candidate {
   double revisit_distance = 0;   // d(P): metres travelled off the nominal policy
   double path_length = 0;        // metres travelled in all
   double uncertainty = std::numeric_limits<double>::quiet_NaN();  // U at the terminating pose
+  // The U the cost scores: `uncertainty`, or Ū_H at the goal when the objective has a horizon.
+  double score = std::numeric_limits<double>::quiet_NaN();
   double cost = std::numeric_limits<double>::quiet_NaN();         // C(P)
   bool pruned = false;
 

@@ -89,6 +89,12 @@ StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3&
                                                  double spacing, const PlanningProblem& problem,
                                                  const LinkProposer& proposer);
 
+// The edge from `tail` to `head` with no registrations: odometry, depth and attitude only, as over
+// ground the map has not seen. InvalidArgument as ComputeEdgeInformation.
+StatusOr<EdgeInformation> ComputeEdgeWithoutRegistrations(const Pose3& tail, const Pose3& head,
+                                                          double spacing,
+                                                          const PlanningProblem& problem);
+
 // The same edge with its registrations' outcomes decided: links[j] (in `links` order) made with
 // weight 1 where succeeded[j], left out where not — one sample of what the robot will measure
 // (ExpectedPathUncertainty). InvalidArgument unless there is one outcome per link; `problem` must

@@ -25,6 +25,7 @@
 
 #include "oasis/core/status.h"
 #include "oasis/planning/edge_information.h"
+#include "oasis/planning/horizon_utility.h"
 #include "oasis/planning/path_evaluator.h"
 #include "oasis/planning/planning_problem.h"
 
@@ -35,12 +36,15 @@ struct ExpectedUncertaintyOptions {
   int max_samples = 64;
   // Seed of the sampler.
   std::uint32_t seed = 1;
+  // When set, E[Ū_H] over the same outcomes too (HorizonUtility, docs/objective.md); not owned.
+  const HorizonUtility* horizon = nullptr;
 
   Status Validate() const;  // names the field and its value
 };
 
 struct ExpectedUncertaintyResult {
   double expected = 0.0;     // E[U] (exact or estimated)
+  double expected_horizon = 0.0;  // E[Ū_H] with options.horizon, else 0
   int uncertain_links = 0;   // registrations with 0 < P_L < 1
   int evaluations = 0;       // outcomes evaluated
   bool exact = false;        // enumerated

@@ -4,7 +4,9 @@
 // current pose; every edge's delta information is computed once when the edge is made; candidate
 // paths propagate through the graph as a tree (PropagatePath: Λ' = Λ_P + Λ_e, d' = d_P + d_e and
 // the terminating pose's uncertainty U'), pruned by the rules of METHOD §6. Cost
-//     C(P) = α U(P)/U_upper + (1 − α) d(P)/d_upper.
+//     C(P) = α U(P)/U_upper + (1 − α) d(P)/d_upper
+// (with horizon_length > 0, U of a candidate back on the nominal policy is Ū_H, the mean U over
+// the exploration after it: docs/objective.md).
 // Selection is two-step and opportunistic: among the candidates that end at the last look-ahead
 // pose, take the lowest cost (preferring U ≤ U_upper); revisit only if that beats continuing to
 // explore along the look-ahead chain. The search scores U of the P_L-weighted information; step 2
@@ -30,6 +32,7 @@
 #include "oasis/core/status.h"
 #include "oasis/planning/candidate_tree.h"
 #include "oasis/planning/expected_uncertainty.h"
+#include "oasis/planning/horizon_utility.h"
 #include "oasis/planning/link_proposal.h"
 #include "oasis/planning/path_evaluator.h"
 #include "oasis/planning/planner_stats.h"
@@ -78,6 +81,11 @@ struct RrgPlannerOptions {
   // Pruning rules (METHOD §6); a candidate that only travelled the look-ahead chain is never pruned.
   bool prune_dominated = true;   // drop P' if another candidate at its vertex has U ≤ and d ≤
   bool prune_by_cost_bound = true;  // drop P' if (1 − α) d/d_upper alone exceeds exploring's cost
+  // The objective's horizon (docs/objective.md), metres, finite, ≥ 0. With a horizon, a candidate
+  // back on the nominal policy is scored by Ū_H, the mean U over this much exploration after
+  // it (HorizonUtility), in place of U at its end: C = α Ū_H/U_upper + (1 − α) d/d_upper. 0: U
+  // at the end of the look-ahead (METHOD §5, the paper's objective). Default 0.
+  double horizon_length = 0.0;
   // Seed of the sampler.
   std::uint32_t seed = 1;
 
@@ -109,6 +117,10 @@ struct PlanResult {
   double explore_uncertainty = 0.0;    // U (as predicted_uncertainty) and C of continuing to explore
   double explore_cost = 0.0;
   double expected_registrations = 0.0; // Σ P_L along the selected path
+  // With a horizon (horizon_length > 0): E[Ū_H] after the selected path and after exploring, the
+  // U the costs score; 0 without one.
+  double horizon_uncertainty = 0.0;
+  double explore_horizon_uncertainty = 0.0;
   // The roadmap vertices off the look-ahead chain of the event's best revisit, in path order,
   // whether or not it was selected (empty when no revisit reached the goal): the next event's
   // PlanningProblem::first_samples.
@@ -151,7 +163,11 @@ class RrgPlanner {
   double Cost(double uncertainty, double revisit_distance) const;
   void UpdateBest(int candidate);
   // E[U] of a candidate's path (its weighted U when expected_uncertainty_samples is 0).
-  StatusOr<double> ExpectedUncertainty(int candidate) const;
+  struct ExpectedScores {
+    double uncertainty;  // E[U] at the end of the path
+    double score;        // what the cost scores: E[Ū_H] with a horizon, else E[U]
+  };
+  StatusOr<ExpectedScores> ExpectedUncertainty(int candidate) const;
   StatusOr<PlanResult> MakeResult(PlannerStatus status) const;
   double ElapsedSeconds() const;
   // The running Solve's time budget is spent or its stop flag raised (never during Initialize).
@@ -161,6 +177,7 @@ class RrgPlanner {
   std::unique_ptr<PlanningProblem> problem_;
   std::unique_ptr<CovarianceRecovery> covariance_;
   std::unique_ptr<LinkProposer> proposer_;
+  std::unique_ptr<HorizonUtility> horizon_;  // null when horizon_length is 0
   std::unique_ptr<ReferencePathEvaluator> reference_;
   std::unique_ptr<ReducedPathEvaluator> reduced_;
   // Per candidate: its reduced state (kReduced only).

@@ -19,7 +19,9 @@
 //   planner: alpha [0.9], threshold (U_upper) [0.01], d_upper [40], beta [20], max_edge [2],
 //            near_radius [3], spacing (Δd) [0.5], links (n_plink) [2], min_link_probability [0.1],
 //            expected_uncertainty_samples (E[U] over registration outcomes; 0: the P_L-weighted
-//            U, docs/predictions.md) [64], seed [1], warm_start (sample the previous event's
+//            U, docs/predictions.md) [64], horizon (metres of exploration after a path whose
+//            mean U the objective scores, docs/objective.md; 0: U at the path's end) [0],
+//            seed [1], warm_start (sample the previous event's
 //            best revisit waypoints first) [false]
 //   budget:  budget_ms [1000] (0: none), iterations [0] (0: none) — at least one must be set
 //   GP:      trackline_spacing (Δh) [2], survey_heading (rad) [0],

@@ -108,6 +108,9 @@ struct Scenario {
   int iterations = 200;            // RRG iterations per event, ≥ 1 (the deterministic budget)
   double budget_ms = 1000.0;       // time cap per event, ms, ≥ 0 (0: none)
   int gp_refit_every = 5;          // refit the GP's hyperparameters every N snapshots, ≥ 1
+  // Metres of exploration after a candidate whose mean U the objective scores (0: U at the end
+  // of the look-ahead; RrgPlannerOptions::horizon_length), ≥ 0.
+  double horizon = 0.0;
   // 1: each event samples the previous event's best revisit first (PlanningProblem::first_samples).
   int warm_start = 0;              // 0 or 1
 
