@@ -200,11 +200,8 @@ Status RrgPlanner::Iterate() {
 Eigen::Vector2d RrgPlanner::NextSampleCoordinates() {
   const SurveyRegion& region = problem_->region;
   while (first_samples_used_ < problem_->first_samples.size()) {
-    const Eigen::Vector2d ab =
-        region.CoordinatesOf(problem_->first_samples[first_samples_used_++]);
-    if (ab.x() >= 0.0 && ab.x() <= region.length_u && ab.y() >= 0.0 && ab.y() <= region.length_v) {
-      return ab;
-    }
+    const Eigen::Vector3d& sample = problem_->first_samples[first_samples_used_++];
+    if (region.Contains(sample)) return region.CoordinatesOf(sample);
   }
   // v before u, in two statements: the order of the draws is fixed whatever the compiler.
   std::uniform_real_distribution<double> unit(0.0, 1.0);
