@@ -7,17 +7,18 @@
 // of m odometry steps with depth and attitude at every pose, and its poses' covariances follow
 // from Σ_n alone (the Kalman recursion of ReducedPathEvaluator on a state of one pose):
 //   Σ_k = F Σ_{k−1} Fᵀ + Q,   then   Σ_k ← Σ_k − Σ_k V (I + Vᵀ Σ_k V)⁻¹ Vᵀ Σ_k,
-// with F, Q the odometry's prediction and V V ᵀ the information of depth and attitude (EdgeStep).
+// with F, Q the odometry's prediction and V Vᵀ the information of depth and attitude (EdgeStep).
 // The horizon's U is their mean,
 //   Ū_H(Σ_n) = (1/m) Σ_{k=1..m} U(Σ_k).
 // A revisit that removes heading error is worth more than one that removes the same U of position
 // error: heading error grows into position error along the way, which U(Σ_n) does not see.
 //
 // The exploration is taken as a straight line of `length` metres from the last look-ahead pose,
-// continuing its last step, at the problem's odometry step. U = det^(1/6) does not depend on the
-// line's direction in the plane, so the turn onto the next trackline is not modelled.
+// continuing its last step, at the problem's odometry step; the turn onto the next trackline is
+// not modelled (the direction matters only through how drift lines up with Σ_n).
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "oasis/core/pose3.h"
