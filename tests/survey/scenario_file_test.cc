@@ -65,6 +65,10 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.iterations, b.iterations);
   EXPECT_EQ(a.budget_ms, b.budget_ms);
   EXPECT_EQ(a.gp_refit_every, b.gp_refit_every);
+  EXPECT_EQ(a.false_registration_rate, b.false_registration_rate);
+  EXPECT_EQ(a.screen_registrations, b.screen_registrations);
+  EXPECT_EQ(a.warm_start, b.warm_start);
+  EXPECT_EQ(a.horizon, b.horizon);
 }
 
 // Every field different from its default.
@@ -107,7 +111,11 @@ const char kFullFile[] =
     "min_link_probability = 0.2\n"
     "iterations = 300\n"
     "budget_ms = 0\n"
-    "gp_refit_every = 7\n";
+    "gp_refit_every = 7\n"
+    "false_registration_rate = 0.05\n"
+    "screen_registrations = 0\n"
+    "warm_start = 1\n"
+    "horizon = 12.5\n";
 
 Scenario FullScenario() {
   Scenario s;
@@ -148,6 +156,10 @@ Scenario FullScenario() {
   s.iterations = 300;
   s.budget_ms = 0;
   s.gp_refit_every = 7;
+  s.false_registration_rate = 0.05;
+  s.screen_registrations = 0;
+  s.warm_start = 1;
+  s.horizon = 12.5;
   return s;
 }
 
