@@ -47,10 +47,8 @@ ConstDenseMap AsEigen(const cholmod_dense& matrix) {
 
 
 // A fill-reducing ordering of Λ_r (its upper triangle) by AMD on the graph of its 6 × 6 blocks,
-// each node's columns kept together. It costs a 36th of ordering the scalar matrix and, since
-// AMD already keeps indistinguishable columns together, gives the same fill on pose graphs
-// (28.1M non-zeros in L either way at 100,000 poses) while the analysis drops from 0.9 s to
-// 0.6 s there.
+// each node's columns kept together: the graph has a 36th of the scalar matrix's entries, and the
+// fill matches scalar AMD's (docs/planning_event_cost.md has the measurements).
 StatusOr<std::vector<Index>> BlockOrdering(const cholmod_sparse& upper, cholmod_common* common) {
   const Index num_blocks = static_cast<Index>(upper.ncol) / kPoseTangentSize;
   const Index* column_start = static_cast<const Index*>(upper.p);
@@ -162,7 +160,7 @@ StatusOr<CovarianceRecovery> CovarianceRecovery::Create(
   column_start[dimension] = k;
 
   OASIS_ASSIGN_OR_RETURN(const std::vector<Index> ordering, BlockOrdering(*A, common));
-  common->nmethods = 1;
+  common->nmethods = 1;  // the given ordering only (by default CHOLMOD would also try its own AMD)
   common->method[0].ordering = CHOLMOD_GIVEN;
   factorization->factor = cholmod_l_analyze_p(A.get(), const_cast<Index*>(ordering.data()),
                                               /*fset=*/nullptr, /*fsize=*/0, common);

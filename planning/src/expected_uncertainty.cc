@@ -25,11 +25,12 @@ struct OutcomeScores {
   double horizon = 0.0;
 };
 
-StatusOr<OutcomeScores> OutcomeUncertainty(const HorizonUtility* horizon,const PathEvaluator& evaluator,
-                                    const std::vector<const EdgeInformation*>& path,
-                                    const std::vector<LinkSlot>& slots,
-                                    const std::vector<bool>& outcome,
-                                    const PlanningProblem& problem) {
+StatusOr<OutcomeScores> OutcomeUncertainty(const HorizonUtility* horizon,
+                                           const PathEvaluator& evaluator,
+                                           const std::vector<const EdgeInformation*>& path,
+                                           const std::vector<LinkSlot>& slots,
+                                           const std::vector<bool>& outcome,
+                                           const PlanningProblem& problem) {
   std::vector<EdgeInformation> assembled;
   assembled.reserve(path.size());
   std::vector<const EdgeInformation*> sampled(path.begin(), path.end());

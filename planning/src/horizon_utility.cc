@@ -35,12 +35,15 @@ StatusOr<double> HorizonUtility::MeanUncertainty(const Matrix6d& terminal) const
   for (const EdgeStep& step : edge_.steps) {
     covariance = step.transition * covariance * step.transition.transpose() +
                  step.process_covariance;
-    const Eigen::MatrixXd& V = step.measurement_root;  // 6 rows: x_k alone
+    // V has 6 rows (x_k alone, no registrations) and at most 6 columns: no heap in this loop.
+    using Root = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
+    using Inner = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+    const Root V = step.measurement_root;
     if (V.cols() > 0) {
-      const Eigen::MatrixXd G = covariance * V;
-      Eigen::MatrixXd inner = V.transpose() * G;
+      const Root G = covariance * V;
+      Inner inner = V.transpose() * G;
       inner.diagonal().array() += 1.0;
-      covariance -= G * Eigen::LLT<Eigen::MatrixXd>(inner).solve(G.transpose());
+      covariance -= G * Eigen::LLT<Inner>(inner).solve(G.transpose());
     }
     covariance = 0.5 * (covariance + covariance.transpose()).eval();
     const double uncertainty = Utility(covariance, criterion_);
