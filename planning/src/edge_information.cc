@@ -103,7 +103,7 @@ Eigen::MatrixXd MeasurementRoot(const std::vector<FactorInformation>& on_pose,
 }  // namespace
 
 double EdgeInformation::expected_registrations() const {
-  double sum = 0.0;
+  double sum = faint_registrations;
   for (const ExpectedLink& link : links) sum += link.link.probability;
   return sum;
 }
@@ -207,11 +207,21 @@ StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3&
   const double length = (head.translation - tail.translation).norm();
   OASIS_RETURN_IF_ERROR(CheckEdgeEnds(length, spacing));
   std::vector<Pose3> poses = InterpolatePoses(tail, head, spacing);
+  // The poses are evenly spaced; each stands for this share of a keyframe (the header).
+  const double keyframe_share =
+      std::min(1.0, length / static_cast<double>(poses.size()) / problem.odometry_step_length);
   std::vector<std::vector<ProposedLink>> links(poses.size());
+  double faint_registrations = 0.0;
   for (size_t k = 0; k < poses.size(); ++k) {
-    OASIS_ASSIGN_OR_RETURN(links[k], proposer.Propose(poses[k]));
+    double faint = 0.0;
+    OASIS_ASSIGN_OR_RETURN(links[k], proposer.Propose(poses[k], &faint));
+    for (ProposedLink& link : links[k]) link.probability *= keyframe_share;
+    faint_registrations += keyframe_share * faint;
   }
-  return AssembleEdge(tail, std::move(poses), length, links, problem);
+  OASIS_ASSIGN_OR_RETURN(EdgeInformation edge,
+                         AssembleEdge(tail, std::move(poses), length, links, problem));
+  edge.faint_registrations = faint_registrations;
+  return edge;
 }
 
 StatusOr<EdgeInformation> ComputeEdgeWithoutRegistrations(const Pose3& tail, const Pose3& head,
@@ -239,7 +249,10 @@ StatusOr<EdgeInformation> EdgeWithOutcomes(const EdgeInformation& edge,
     link.probability = 1.0;
     links[edge.links[j].edge_pose - 1].push_back(link);
   }
-  return AssembleEdge(edge.tail, edge.poses, edge.length, links, problem);
+  OASIS_ASSIGN_OR_RETURN(EdgeInformation decided,
+                         AssembleEdge(edge.tail, edge.poses, edge.length, links, problem));
+  decided.faint_registrations = edge.faint_registrations;  // not modelled, so not decided
+  return decided;
 }
 
 }  // namespace oasis

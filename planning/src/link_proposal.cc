@@ -44,9 +44,11 @@ LinkProposer::LinkProposer(const PlanningProblem* problem, const CovarianceRecov
       min_probability_(min_probability),
       current_marginal_(current_marginal),
       latest_target_time_(std::numeric_limits<double>::infinity()),
+      current_position_(Eigen::Vector3d::Zero()),
       keyframes_(std::make_shared<SpatialIndex>(problem->region, Positions(*problem->snapshot),
                                                 problem->footprint_radius)) {
   const StatusOr<int> current = problem->snapshot->IndexOf(problem->current_node);
+  if (current.ok()) current_position_ = problem->snapshot->position(*current);
   const double now = current.ok() ? problem->snapshot->metadata(*current).time : std::nan("");
   if (problem->min_link_age > 0.0 && std::isfinite(now)) latest_target_time_ = now - problem->min_link_age;
 }
@@ -60,13 +62,20 @@ StatusOr<Matrix6d> LinkProposer::TargetMarginal(int target_index) const {
   return marginal;
 }
 
-StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_pose) const {
+StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_pose,
+                                                          double* faint_probability) const {
   const InformationSnapshot& snapshot = *problem_->snapshot;
   OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction predicted,
                          problem_->saliency->Predict(virtual_pose.translation));
+  // The earliest the robot can be at the virtual pose: it travels at least the straight line.
+  const double travel_time =
+      problem_->vehicle_speed > 0.0
+          ? (virtual_pose.translation - current_position_).norm() / problem_->vehicle_speed
+          : 0.0;
+  const double latest_target_time = latest_target_time_ + travel_time;
   std::vector<ProposedLink> links;
   for (int target : keyframes_->WithinRadius(virtual_pose.translation, problem_->footprint_radius)) {
-    if (snapshot.metadata(target).time > latest_target_time_) continue;  // too recent (NaN passes)
+    if (snapshot.metadata(target).time > latest_target_time) continue;  // too recent (NaN passes)
     const double target_saliency = TargetSaliency(snapshot, target);
     OASIS_ASSIGN_OR_RETURN(double probability,
                            problem_->link_model->LinkProbability(target_saliency, predicted.mean,
@@ -74,7 +83,7 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
     if (problem_->link_calibration != nullptr) {
       probability = problem_->link_calibration->Calibrate(probability);
     }
-    if (probability < min_probability_ || probability == 0.0) continue;
+    if (probability == 0.0) continue;
     const Pose3& target_pose = snapshot.mean(target);
     auto measurement = CameraRegistrationFactor::Predict(target_pose, virtual_pose, problem_->T_v_c);
     if (!measurement.ok()) continue;  // no baseline: nothing a registration could measure
@@ -101,6 +110,17 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
     return a.score > b.score;
   });
   if (static_cast<int>(links.size()) > max_links_) links.resize(max_links_);
+  // The attempts below min_probability are faint: counted, not modelled (the file comment).
+  double faint = 0.0;
+  for (const ProposedLink& link : links) {
+    if (link.probability < min_probability_) faint += link.probability;
+  }
+  links.erase(std::remove_if(links.begin(), links.end(),
+                             [this](const ProposedLink& link) {
+                               return link.probability < min_probability_;
+                             }),
+              links.end());
+  if (faint_probability != nullptr) *faint_probability = faint;
   return links;
 }
 

@@ -58,6 +58,8 @@ Status PlanningProblem::Validate() const {
     message << "PlanningProblem.footprint_radius must be positive, got " << footprint_radius;
   } else if (!(min_link_age >= 0.0 && std::isfinite(min_link_age))) {
     message << "PlanningProblem.min_link_age must be finite and >= 0, got " << min_link_age;
+  } else if (!(vehicle_speed >= 0.0 && std::isfinite(vehicle_speed))) {
+    message << "PlanningProblem.vehicle_speed must be finite and >= 0, got " << vehicle_speed;
   } else if (!(odometry_step_length > 0.0 && std::isfinite(odometry_step_length))) {
     message << "PlanningProblem.odometry_step_length must be positive, got " << odometry_step_length;
   } else if (!IsPositiveDefinite(odometry_information)) {

@@ -107,6 +107,11 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
     return InvalidArgumentError("config key 'min_link_age' must be >= 0 (seconds), got " +
                                 std::to_string(settings.min_link_age));
   }
+  OASIS_ASSIGN_OR_RETURN(settings.vehicle_speed, config.GetDouble("speed", settings.vehicle_speed));
+  if (!(settings.vehicle_speed >= 0.0 && std::isfinite(settings.vehicle_speed))) {
+    return InvalidArgumentError("config key 'speed' must be finite and >= 0 (m/s), got " +
+                                std::to_string(settings.vehicle_speed));
+  }
   OASIS_ASSIGN_OR_RETURN(const std::string odometry,
                          config.GetString("odometry_sigma", "0.05,0.05,0.01,0.002,0.002,0.01"));
   OASIS_ASSIGN_OR_RETURN(const auto odometry_sigmas, ParseNumbers("odometry_sigma", odometry, 6));
@@ -260,6 +265,7 @@ StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(NodeId current_node,
   problem.T_v_c = settings_.T_v_c;
   problem.footprint_radius = settings_.footprint;
   problem.min_link_age = settings_.min_link_age;
+  problem.vehicle_speed = settings_.vehicle_speed;
   problem.odometry_information = settings_.odometry_information;
   problem.odometry_step_length = settings_.gp.keyframe_spacing;
   problem.registration_information = settings_.registration_information;

@@ -121,6 +121,39 @@ TEST(EdgeInformationTest, EqualsTheSnapshotOfTheReallyExtendedGraph) {
   EXPECT_LT((really - planned).norm(), 1e-9 * really.norm());
 }
 
+// The robot registers keyframes, Δd apart: a pose standing for a step of s < Δd expects s/Δd of a
+// keyframe's registrations, so cutting an edge finer expects no more registrations per metre.
+TEST(EdgeInformationTest, ShorterStepsThanTheKeyframeSpacingShareTheirRegistrations) {
+  EdgeCase edge_case = MakeEdgeCase();
+  const PlanningProblem& problem = edge_case.fixture->problem;
+  ASSERT_DOUBLE_EQ(problem.odometry_step_length, 0.5);
+  for (const double spacing : {0.25, 0.5, 1.0}) {
+    auto edge = EdgeTowardTheSalientKeyframes(edge_case, spacing);
+    ASSERT_TRUE(edge.ok()) << edge.status().ToString();
+    const double step = edge->length / edge->num_poses();
+    const double share = std::min(1.0, step / problem.odometry_step_length);
+    double expected = 0.0;
+    size_t next = 0;
+    for (int k = 1; k <= edge->num_poses(); ++k) {
+      double faint = 0.0;
+      auto proposed = edge_case.proposer->Propose(edge->poses[k - 1], &faint);
+      ASSERT_TRUE(proposed.ok());
+      expected += share * faint;
+      for (const ProposedLink& link : *proposed) {
+        ASSERT_LT(next, edge->links.size());
+        EXPECT_EQ(edge->links[next].edge_pose, k);
+        EXPECT_EQ(edge->links[next].link.target_index, link.target_index);
+        EXPECT_NEAR(edge->links[next].link.probability, share * link.probability, 1e-15);
+        expected += share * link.probability;
+        ++next;
+      }
+    }
+    EXPECT_EQ(next, edge->links.size()) << "spacing " << spacing;
+    EXPECT_GT(expected, 0.0);
+    EXPECT_NEAR(edge->expected_registrations(), expected, 1e-12) << "spacing " << spacing;
+  }
+}
+
 // The per-pose covariance form (EdgeStep) must carry exactly the summed blocks' information:
 // the odometry's [[FᵀQ⁻¹F, −FᵀQ⁻¹], [−Q⁻¹F, Q⁻¹]] on (x_{k−1}, x_k) plus Ω = V Vᵀ on
 // [x_k, targets], summed over the steps, gives every block back.

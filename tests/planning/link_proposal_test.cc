@@ -1,7 +1,10 @@
-// LinkProposer: candidates within the footprint, and none younger than min_link_age.
+// LinkProposer: candidates within the footprint, none younger than min_link_age when the robot can
+// get there, and the faint attempts counted apart.
 #include "oasis/planning/link_proposal.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "testing/survey_fixture.h"
 
@@ -40,12 +43,89 @@ TEST(LinkProposerTest, SkipsKeyframesYoungerThanTheMinimumAge) {
   for (int target : targets) EXPECT_LE(snapshot.metadata(target).time, now - min_age) << "target " << target;
 }
 
+// A keyframe too young now may be old enough when the robot gets to the virtual pose: at the
+// earliest, after the straight line to it at the vehicle's speed.
+TEST(LinkProposerTest, AgesAreTakenWhenTheRobotCanFirstGetThere) {
+  auto fixture = testing::MakeSurveyFixture();
+  PlanningProblem problem = fixture->problem;
+  const InformationSnapshot& snapshot = *problem.snapshot;
+  const int current = *snapshot.IndexOf(problem.current_node);
+  const double now = snapshot.metadata(current).time;
+  const Pose3 pose(fixture->keyframes[28].translation + Eigen::Vector3d(0.2, -1.0, 0.0),
+                   fixture->keyframes[28].rotation);
+  const double distance = (pose.translation - snapshot.position(current)).norm();
+  const std::vector<int> all = ProposedTargets(problem, pose);
+  problem.min_link_age = 10.0;
+  const std::vector<int> now_old = ProposedTargets(problem, pose);
+  problem.vehicle_speed = distance / 6.0;  // there 6 s from now at the earliest
+  const std::vector<int> then_old = ProposedTargets(problem, pose);
+  std::vector<int> expected;
+  for (int target : all) {
+    if (snapshot.metadata(target).time <= now + 6.0 - problem.min_link_age + 1e-9) expected.push_back(target);
+  }
+  std::sort(expected.begin(), expected.end());
+  std::vector<int> got = then_old;
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, expected);
+  EXPECT_GT(then_old.size(), now_old.size()) << "the check proves nothing: no target ages in 6 s";
+}
+
+// The best max_links by score are what the robot attempts; those below min_probability are left
+// out of the links and only their P_L is summed.
+TEST(LinkProposerTest, FaintAttemptsAreCountedNotModelled) {
+  auto fixture = testing::MakeSurveyFixture();
+  const PlanningProblem& problem = fixture->problem;
+  auto covariance = CovarianceRecovery::Create(problem.snapshot);
+  ASSERT_TRUE(covariance.ok());
+  const int max_links = 3;
+  auto unlimited = LinkProposer::Create(&problem, &*covariance, max_links, 0.0);
+  ASSERT_TRUE(unlimited.ok());
+  int poses_with_faint_links = 0;
+  for (const Pose3& keyframe : fixture->keyframes) {
+    const Pose3 pose(keyframe.translation + Eigen::Vector3d(0.1, -0.9, 0.0), keyframe.rotation);
+    auto attempted = unlimited->Propose(pose);
+    ASSERT_TRUE(attempted.ok());
+    if (attempted->empty()) continue;
+    // A floor between the attempts' probabilities, so that some are faint and some are not.
+    std::vector<double> probabilities;
+    for (const ProposedLink& link : *attempted) probabilities.push_back(link.probability);
+    std::sort(probabilities.begin(), probabilities.end());
+    if (probabilities.front() == probabilities.back()) continue;
+    const double floor = 0.5 * (probabilities.front() + probabilities.back());
+    auto floored = LinkProposer::Create(&problem, &*covariance, max_links, floor);
+    ASSERT_TRUE(floored.ok());
+    double faint = -1.0;
+    auto modelled = floored->Propose(pose, &faint);
+    ASSERT_TRUE(modelled.ok());
+    double expected_faint = 0.0;
+    std::vector<int> expected_targets;
+    for (const ProposedLink& link : *attempted) {
+      if (link.probability < floor) {
+        expected_faint += link.probability;
+      } else {
+        expected_targets.push_back(link.target_index);
+      }
+    }
+    std::vector<int> targets;
+    for (const ProposedLink& link : *modelled) targets.push_back(link.target_index);
+    EXPECT_EQ(targets, expected_targets);
+    EXPECT_NEAR(faint, expected_faint, 1e-15);
+    poses_with_faint_links += expected_faint > 0.0;
+  }
+  EXPECT_GT(poses_with_faint_links, 0) << "the check proves nothing";
+}
+
 TEST(LinkProposerTest, NegativeMinimumAgeIsRefused) {
   auto fixture = testing::MakeSurveyFixture();
   PlanningProblem problem = fixture->problem;
   problem.min_link_age = -1.0;
   const Status status = problem.Validate();
   EXPECT_NE(status.message().find("min_link_age"), std::string::npos) << status.message();
+  problem.min_link_age = 0.0;
+  problem.vehicle_speed = -0.25;
+  const Status speed = problem.Validate();
+  EXPECT_NE(speed.message().find("vehicle_speed"), std::string::npos) << speed.message();
+  EXPECT_NE(speed.message().find("-0.25"), std::string::npos) << speed.message();
 }
 
 }  // namespace

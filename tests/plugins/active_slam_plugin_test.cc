@@ -126,6 +126,11 @@ TEST(ActiveSlamPluginTest, BadConfigNamesTheKey) {
   ASSERT_TRUE(age.ok());
   const Status bad_age = plugin.Initialize(*age);
   EXPECT_NE(bad_age.message().find("min_link_age"), std::string::npos) << bad_age.message();
+  auto speed = PluginConfig::Parse("speed = -0.5\n");
+  ASSERT_TRUE(speed.ok());
+  const Status bad_speed = plugin.Initialize(*speed);
+  EXPECT_NE(bad_speed.message().find("'speed'"), std::string::npos) << bad_speed.message();
+  EXPECT_NE(bad_speed.message().find("-0.5"), std::string::npos) << bad_speed.message();
   auto lanes = PluginConfig::Parse("survey_plane = vertical_lanes\nmin_link_age = 12\n");
   ASSERT_TRUE(lanes.ok());
   EXPECT_TRUE(plugin.Initialize(*lanes).ok());

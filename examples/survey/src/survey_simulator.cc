@@ -159,6 +159,7 @@ Status SurveySimulator::Impl::SetUpPlugin() {
       {"footprint", ExactNumber(s.footprint)},
       // SLAM tries no registration within 2·footprint of path back (SlamSession::ProposeLinks).
       {"min_link_age", ExactNumber(2.0 * s.footprint / s.speed)},
+      {"speed", ExactNumber(s.speed)},
       {"odometry_sigma", ExactNumberList(s.odometry_sigma.data(), 6, ",")},
       {"registration_sigma", ExactNumberList(s.registration_sigma.data(), 3, ",")},
       {"depth_sigma", ExactNumber(s.depth_sigma)},

@@ -9,7 +9,11 @@
 //                              to the step length                               (Λ_odo)
 //   depth, attitude at x_k   : when the problem gives them
 //   registration x_k ↔ t     : CameraRegistrationFactor to each proposed keyframe t, times its
-//                              success probability P_L                          (Λ_cam)
+//                              success probability P_L and the share of a keyframe the robot
+//                              takes over the step, min(1, |x_k − x_{k−1}| / Δd) (Δd the
+//                              problem's odometry_step_length, the keyframe spacing: the robot
+//                              registers keyframes, so a path cut into shorter steps expects no
+//                              more registrations per metre)                  (Λ_cam)
 // — the same factors, and the same Jacobians, the backend optimizes with.
 //
 // The information is kept twice, from one computation: summed by pose pair (`blocks`, what an
@@ -77,9 +81,12 @@ struct EdgeInformation {
   std::vector<InformationBlock> blocks;
   std::vector<EdgeStep> steps;  // one per pose x_1 … x_m
   std::vector<ExpectedLink> links;
+  // Σ P_L of the faint registrations the robot will attempt on the edge, which `links` leave out
+  // (LinkProposer: below the planner's min_link_probability).
+  double faint_registrations = 0.0;
 
   int num_poses() const { return static_cast<int>(poses.size()); }
-  // Σ P_L over the edge's expected registrations.
+  // Σ P_L over the edge's expected registrations: its links and the faint ones.
   double expected_registrations() const;
 };
 

@@ -2,16 +2,21 @@
 // each registration is to succeed (Kim & Eustice 2013; METHOD §4).
 //
 // Candidates are the snapshot's keyframes closer than the camera footprint (in the survey
-// region's plane) and, when the problem sets min_link_age, captured at least that long before the
-// current keyframe. Each is scored by the expected information gain of the registration times the
+// region's plane) and, when the problem sets min_link_age, at least that old when the robot gets
+// to the virtual pose (at the current keyframe's time plus the straight-line distance over the
+// problem's vehicle_speed: the earliest it can get there; with no speed, at the current time). Each is scored by the expected information gain of the registration times the
 // target's saliency,
 //     score = S_Lt · ½ log |I + J Σ Jᵀ|,      J = [J_t  J_v]  (whitened 5×12 registration Jacobian)
 // with Σ = blockdiag(Σ_t, Σ_c): the target's marginal and the current pose's marginal standing in
 // for the virtual pose's (our choice: the virtual pose's covariance depends on the path, which is
 // not known when an edge is made; the cross-covariance is left out). Each gets its success
 // probability P_L from the saliency GP's prediction at the virtual pose and the link model (the
-// censored expectation of METHOD §4); those below `min_probability` are dropped, and the best
-// `max_links` of the rest are kept.
+// censored expectation of METHOD §4). The best `max_links` by score are the registrations the robot
+// will attempt there (a robot's SLAM tries a few per keyframe, the most promising first). Those of
+// them below `min_probability` are faint: they are left out of the links, which are what the
+// planner models, and only their summed P_L is reported (they would cost an evaluator's time for
+// little information, but they do close loops now and then, so they count in the expected
+// registrations).
 //
 // Marginals are recovered once per target and cached: not thread-safe.
 #pragma once
@@ -40,8 +45,10 @@ class LinkProposer {
                                        const CovarianceRecovery* covariance, int max_links,
                                        double min_probability);
 
-  // The best links of a virtual pose, highest score first (may be empty).
-  StatusOr<std::vector<ProposedLink>> Propose(const Pose3& virtual_pose) const;
+  // The modelled links of a virtual pose, highest score first (may be empty). `faint_probability`,
+  // when given, receives Σ P_L of the faint attempts (0 if none).
+  StatusOr<std::vector<ProposedLink>> Propose(const Pose3& virtual_pose,
+                                              double* faint_probability = nullptr) const;
 
  private:
   LinkProposer(const PlanningProblem* problem, const CovarianceRecovery* covariance,
@@ -53,7 +60,10 @@ class LinkProposer {
   int max_links_;
   double min_probability_;
   Matrix6d current_marginal_;
-  double latest_target_time_;  // targets captured later are not proposed (+inf: no limit)
+  // Targets captured after this, plus the time to get to the virtual pose, are not proposed
+  // (+inf: no limit).
+  double latest_target_time_;
+  Eigen::Vector3d current_position_;
   std::shared_ptr<const SpatialIndex> keyframes_;
   mutable std::unordered_map<int, Matrix6d> marginal_cache_;
 };

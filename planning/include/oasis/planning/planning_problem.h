@@ -58,6 +58,12 @@ struct PlanningProblem {
   // robot's SLAM does not register a keyframe with its immediate predecessors, so the planner must
   // not expect such registrations either. ≥ 0, default 0 (no exclusion).
   double min_link_age = 0.0;
+  // The vehicle's speed, m/s, so that a keyframe's age is measured when the robot gets to the
+  // virtual pose: a pose d metres (in a straight line) from the current one is reached no earlier
+  // than d / vehicle_speed later, when keyframes too young now may be old enough. ≥ 0, default 0
+  // (unknown: ages are measured at the current keyframe, which expects too few registrations
+  // ahead, e.g. none on the way down a new trackline next to the one just finished).
+  double vehicle_speed = 0.0;
   // Information of one odometry step of odometry_step_length metres (order x y z θx θy θz); a
   // step of s metres gets odometry_step_length/s times it (noise variance grows with distance),
   // so the prediction does not depend on how finely a path is cut into virtual poses.

@@ -30,7 +30,9 @@
 //            fit_gp_every (refit the hyperparameters on every N-th snapshot, keep them between;
 //            the GP itself is retrained on every snapshot) [1]
 //   models:  footprint [1.5], min_link_age (seconds: no registrations expected with keyframes
-//            younger than this, as the robot's SLAM tries none) [0], odometry_sigma (6 numbers per Δd step: x,y,z,roll,pitch,yaw)
+//            younger than this, as the robot's SLAM tries none) [0], speed (m/s: ages are taken
+//            when the robot can first get to a virtual pose; 0: at the current keyframe) [0],
+//            odometry_sigma (6 numbers per Δd step: x,y,z,roll,pitch,yaw)
 //            [0.05,0.05,0.01,0.002,0.002,0.01], registration_sigma (az,el,rot) [0.02,0.02,0.01],
 //            depth_sigma [0.01] (0: none), attitude_sigma [0.002] (0: none),
 //            camera (down|forward) [down]
@@ -106,6 +108,7 @@ class ActiveSlamPlugin final : public Plugin {
     bool warm_start = false;
     double footprint = 1.5;
     double min_link_age = 0.0;
+    double vehicle_speed = 0.0;  // m/s; 0: unknown (PlanningProblem::vehicle_speed)
     Matrix6d odometry_information = Matrix6d::Identity();
     Eigen::Matrix<double, 5, 5> registration_information = Eigen::Matrix<double, 5, 5>::Identity();
     double depth_information = 0.0;
