@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/factor_information.h"
@@ -74,6 +75,7 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
           : 0.0;
   const double latest_target_time = latest_target_time_ + travel_time;
   std::vector<ProposedLink> links;
+  std::vector<std::pair<double, double>> faint;  // (S_Lt, P_L) of the targets below the floor
   for (int target : keyframes_->WithinRadius(virtual_pose.translation, problem_->footprint_radius)) {
     if (snapshot.metadata(target).time > latest_target_time) continue;  // too recent (NaN passes)
     const double target_saliency = TargetSaliency(snapshot, target);
@@ -84,6 +86,10 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
       probability = problem_->link_calibration->Calibrate(probability);
     }
     if (probability == 0.0) continue;
+    if (probability < min_probability_) {
+      faint.emplace_back(target_saliency, probability);
+      continue;
+    }
     const Pose3& target_pose = snapshot.mean(target);
     auto measurement = CameraRegistrationFactor::Predict(target_pose, virtual_pose, problem_->T_v_c);
     if (!measurement.ok()) continue;  // no baseline: nothing a registration could measure
@@ -110,17 +116,14 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
     return a.score > b.score;
   });
   if (static_cast<int>(links.size()) > max_links_) links.resize(max_links_);
-  // The attempts below min_probability are faint: counted, not modelled (the file comment).
-  double faint = 0.0;
-  for (const ProposedLink& link : links) {
-    if (link.probability < min_probability_) faint += link.probability;
+  // The attempts left after the modelled links are faint ones, the most salient targets first.
+  if (faint_probability != nullptr) {
+    const size_t slots = std::min(faint.size(), static_cast<size_t>(max_links_) - links.size());
+    std::partial_sort(faint.begin(), faint.begin() + slots, faint.end(),
+                      [](const auto& a, const auto& b) { return a.first > b.first; });
+    *faint_probability = 0.0;
+    for (size_t k = 0; k < slots; ++k) *faint_probability += faint[k].second;
   }
-  links.erase(std::remove_if(links.begin(), links.end(),
-                             [this](const ProposedLink& link) {
-                               return link.probability < min_probability_;
-                             }),
-              links.end());
-  if (faint_probability != nullptr) *faint_probability = faint;
   return links;
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <utility>
 
 #include "testing/survey_fixture.h"
 
@@ -70,49 +71,56 @@ TEST(LinkProposerTest, AgesAreTakenWhenTheRobotCanFirstGetThere) {
   EXPECT_GT(then_old.size(), now_old.size()) << "the check proves nothing: no target ages in 6 s";
 }
 
-// The best max_links by score are what the robot attempts; those below min_probability are left
-// out of the links and only their P_L is summed.
-TEST(LinkProposerTest, FaintAttemptsAreCountedNotModelled) {
+// The links of at least min_probability are modelled, the best max_links by score; the slots left
+// are faint attempts below it, the most salient targets first, of which only P_L is summed.
+TEST(LinkProposerTest, FaintAttemptsFillTheSlotsLeftAndAreCountedNotModelled) {
   auto fixture = testing::MakeSurveyFixture();
   const PlanningProblem& problem = fixture->problem;
+  const InformationSnapshot& snapshot = *problem.snapshot;
   auto covariance = CovarianceRecovery::Create(problem.snapshot);
   ASSERT_TRUE(covariance.ok());
   const int max_links = 3;
-  auto unlimited = LinkProposer::Create(&problem, &*covariance, max_links, 0.0);
-  ASSERT_TRUE(unlimited.ok());
-  int poses_with_faint_links = 0;
+  auto all = LinkProposer::Create(&problem, &*covariance, 1000, 0.0);
+  ASSERT_TRUE(all.ok());
+  int poses_with_faint_attempts = 0;
   for (const Pose3& keyframe : fixture->keyframes) {
     const Pose3 pose(keyframe.translation + Eigen::Vector3d(0.1, -0.9, 0.0), keyframe.rotation);
-    auto attempted = unlimited->Propose(pose);
-    ASSERT_TRUE(attempted.ok());
-    if (attempted->empty()) continue;
-    // A floor between the attempts' probabilities, so that some are faint and some are not.
+    auto candidates = all->Propose(pose);  // every candidate, best score first
+    ASSERT_TRUE(candidates.ok());
+    if (candidates->size() < 2) continue;
+    // A floor between the candidates' probabilities, so that some are faint and some are not.
     std::vector<double> probabilities;
-    for (const ProposedLink& link : *attempted) probabilities.push_back(link.probability);
+    for (const ProposedLink& link : *candidates) probabilities.push_back(link.probability);
     std::sort(probabilities.begin(), probabilities.end());
     if (probabilities.front() == probabilities.back()) continue;
     const double floor = 0.5 * (probabilities.front() + probabilities.back());
+    std::vector<int> expected_targets;
+    std::vector<std::pair<double, double>> below;  // (saliency, P_L)
+    for (const ProposedLink& link : *candidates) {
+      if (link.probability >= floor) {
+        if (static_cast<int>(expected_targets.size()) < max_links) expected_targets.push_back(link.target_index);
+      } else {
+        below.emplace_back(snapshot.metadata(link.target_index).local_saliency, link.probability);
+      }
+    }
+    std::sort(below.begin(), below.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    double expected_faint = 0.0;
+    for (size_t k = 0; k < below.size() && k + expected_targets.size() < static_cast<size_t>(max_links); ++k) {
+      expected_faint += below[k].second;
+    }
+
     auto floored = LinkProposer::Create(&problem, &*covariance, max_links, floor);
     ASSERT_TRUE(floored.ok());
     double faint = -1.0;
     auto modelled = floored->Propose(pose, &faint);
     ASSERT_TRUE(modelled.ok());
-    double expected_faint = 0.0;
-    std::vector<int> expected_targets;
-    for (const ProposedLink& link : *attempted) {
-      if (link.probability < floor) {
-        expected_faint += link.probability;
-      } else {
-        expected_targets.push_back(link.target_index);
-      }
-    }
     std::vector<int> targets;
     for (const ProposedLink& link : *modelled) targets.push_back(link.target_index);
     EXPECT_EQ(targets, expected_targets);
     EXPECT_NEAR(faint, expected_faint, 1e-15);
-    poses_with_faint_links += expected_faint > 0.0;
+    poses_with_faint_attempts += expected_faint > 0.0;
   }
-  EXPECT_GT(poses_with_faint_links, 0) << "the check proves nothing";
+  EXPECT_GT(poses_with_faint_attempts, 0) << "the check proves nothing";
 }
 
 TEST(LinkProposerTest, NegativeMinimumAgeIsRefused) {

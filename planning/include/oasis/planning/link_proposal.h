@@ -11,12 +11,12 @@
 // for the virtual pose's (our choice: the virtual pose's covariance depends on the path, which is
 // not known when an edge is made; the cross-covariance is left out). Each gets its success
 // probability P_L from the saliency GP's prediction at the virtual pose and the link model (the
-// censored expectation of METHOD §4). The best `max_links` by score are the registrations the robot
-// will attempt there (a robot's SLAM tries a few per keyframe, the most promising first). Those of
-// them below `min_probability` are faint: they are left out of the links, which are what the
-// planner models, and only their summed P_L is reported (they would cost an evaluator's time for
-// little information, but they do close loops now and then, so they count in the expected
-// registrations).
+// censored expectation of METHOD §4). Those of at least `min_probability` are scored, and the best
+// `max_links` are the links the planner models. A robot's SLAM tries up to `max_links`
+// registrations at a keyframe whatever their P_L, so the slots left are filled by faint attempts,
+// those below `min_probability`, the most salient targets first. They stay out of the links (they
+// would cost the evaluator's time and a target marginal each, for little information), but they
+// do close loops now and then, so their summed P_L counts in the expected registrations.
 //
 // Marginals are recovered once per target and cached: not thread-safe.
 #pragma once
