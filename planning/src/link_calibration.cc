@@ -6,6 +6,7 @@
 #include <string>
 
 #include "isotonic_fit.h"
+#include "oasis/planning/prior_strength.h"
 
 namespace oasis {
 namespace {
@@ -90,7 +91,15 @@ Status LinkCalibration::Record(double predicted, bool success) {
 void LinkCalibration::Fit() {
   const std::vector<ProbabilityBins::Bin>& bins = outcomes_.bins();
   const int count = static_cast<int>(bins.size());
-  const double w = options_.prior_strength;
+  prior_strength_ = options_.prior_strength;
+  if (options_.fit_prior_strength) {
+    std::vector<BinOutcomes> outcomes;
+    for (const ProbabilityBins::Bin& bin : bins) {
+      if (bin.predictions > 0) outcomes.push_back({bin.predictions, bin.successes, bin.mean_predicted()});
+    }
+    prior_strength_ = MostLikelyPriorStrength(outcomes, DefaultPriorStrengthCandidates(), options_.prior_strength);
+  }
+  const double w = prior_strength_;
   knots_.resize(count);
   values_.resize(count);
   std::vector<double> weights(count);

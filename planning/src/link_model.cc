@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "isotonic_fit.h"
+#include "oasis/planning/prior_strength.h"
 
 namespace oasis {
 namespace {
@@ -254,7 +255,8 @@ LinkModel::LinkModel(LinkModelOptions options)
       attempts_(Eigen::MatrixXi::Zero(options_.bins, options_.bins)),
       successes_(Eigen::MatrixXi::Zero(options_.bins, options_.bins)),
       table_(options_.prior_table),
-      column_multipliers_(Eigen::MatrixXd::Zero(options_.bins, options_.bins)) {}
+      column_multipliers_(Eigen::MatrixXd::Zero(options_.bins, options_.bins)),
+      prior_strength_(options_.prior_strength) {}
 
 StatusOr<LinkModel> LinkModel::Create(const LinkModelOptions& options) {
   OASIS_RETURN_IF_ERROR(options.Validate());
@@ -314,13 +316,21 @@ Eigen::MatrixXd LinkModel::PosteriorMean() const {
   const Eigen::ArrayXXd p = options_.prior_table.array();
   const Eigen::ArrayXXd n = attempts_.cast<double>().array();
   const Eigen::ArrayXXd s = successes_.cast<double>().array();
-  return (p + (s - n * p) / (n + options_.prior_strength)).matrix();
+  return (p + (s - n * p) / (n + prior_strength_)).matrix();
 }
 
 void LinkModel::Project() {
+  if (options_.fit_prior_strength) {
+    std::vector<BinOutcomes> bins;
+    for (int j = 0; j < options_.bins; ++j) {
+      for (int i = 0; i < options_.bins; ++i) {
+        if (attempts_(i, j) > 0) bins.push_back({attempts_(i, j), successes_(i, j), options_.prior_table(i, j)});
+      }
+    }
+    prior_strength_ = MostLikelyPriorStrength(bins, DefaultPriorStrengthCandidates(), options_.prior_strength);
+  }
   const Eigen::MatrixXd mean = PosteriorMean();
-  const Eigen::MatrixXd weights =
-      (attempts_.cast<double>().array() + options_.prior_strength).matrix();
+  const Eigen::MatrixXd weights = (attempts_.cast<double>().array() + prior_strength_).matrix();
   const int n = options_.bins;
   std::vector<Block> blocks;
   blocks.reserve(n);

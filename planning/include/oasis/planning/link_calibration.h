@@ -74,6 +74,13 @@ struct LinkCalibrationOptions {
   // w, pseudo-attempts per bin at the identity. Default 10, range (0, 1e9]: the map moves halfway
   // to a bin's observed frequency after w outcomes in it.
   double prior_strength = 10.0;
+  // Choose w from the outcomes instead, at every refit: the candidate of
+  // DefaultPriorStrengthCandidates() with the largest beta-binomial evidence of the outcomes
+  // under the identity (each bin's prior mean its mean prediction; prior_strength.h),
+  // prior_strength when none beats it. Default false: one w for all bins, chosen where most
+  // bins agree with the identity, let the few that do not chase the latest regime (on basin-band
+  // the mid-range bins then predicted 0.45 where 0.12 came true; docs/predictions.md §2).
+  bool fit_prior_strength = false;
 
   Status Validate() const;  // names the field and its value
 };
@@ -97,6 +104,8 @@ class LinkCalibration {
   // The map's knots and values (x_k, y_k), k < bins, after the monotone projection.
   const std::vector<double>& knots() const { return knots_; }
   const std::vector<double>& values() const { return values_; }
+  // The w in use: options().prior_strength, or the fitted one.
+  double prior_strength() const { return prior_strength_; }
 
  private:
   LinkCalibration(const LinkCalibrationOptions& options, ProbabilityBins outcomes);
@@ -106,6 +115,7 @@ class LinkCalibration {
   ProbabilityBins outcomes_;
   std::vector<double> knots_;
   std::vector<double> values_;
+  double prior_strength_ = 0.0;
 };
 
 }  // namespace oasis

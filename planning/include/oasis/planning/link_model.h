@@ -77,6 +77,11 @@ struct LinkModelOptions {
   // Prior weight in pseudo-attempts per bin: bin (i, j) starts as prior_strength attempts of which
   // the fraction prior_table(i, j) succeeded. Default 5, range (0, 1e9].
   double prior_strength = 5.0;
+  // Choose the prior weight from the attempts instead, before each projection: the candidate of
+  // DefaultPriorStrengthCandidates() with the largest beta-binomial evidence of the recorded
+  // outcomes under the prior table (prior_strength.h), prior_strength when none beats it. A prior
+  // the attempts contradict then gives way quickly; one they bear out holds. Default true.
+  bool fit_prior_strength = true;
   // Prior success probability per bin: bins × bins, rows target saliency, columns virtual
   // saliency, entries in [0, 1], nondecreasing along rows and columns. Empty (default): the
   // DefaultLinkPrior sampled at the bin centres (SampleLinkPrior).
@@ -131,12 +136,14 @@ class LinkModel {
   double BinCentre(int i) const { return (i + 0.5) / options_.bins; }
 
   const Eigen::MatrixXd& prior_table() const { return options_.prior_table; }
+  // The prior weight in use: options().prior_strength, or the fitted one.
+  double prior_strength() const { return prior_strength_; }
   // Recorded attempts and successes per bin (rows target, columns virtual saliency).
   const Eigen::MatrixXi& attempts() const { return attempts_; }
   const Eigen::MatrixXi& successes() const { return successes_; }
   int num_attempts() const { return num_attempts_; }
   int num_successes() const { return num_successes_; }
-  // m_ij = (s_ij + w p_ij)/(n_ij + w), before the monotone projection.
+  // m_ij = (s_ij + w p_ij)/(n_ij + w), w = prior_strength(), before the monotone projection.
   Eigen::MatrixXd PosteriorMean() const;
   // g at the bin centres: the monotone projection of PosteriorMean().
   const Eigen::MatrixXd& table() const { return table_; }
@@ -153,6 +160,7 @@ class LinkModel {
   Eigen::MatrixXd table_;
   // The projection's dual (column-constraint multipliers), kept to warm-start the next one.
   Eigen::MatrixXd column_multipliers_;
+  double prior_strength_ = 0.0;
   int num_attempts_ = 0;
   int num_successes_ = 0;
 };
