@@ -87,7 +87,7 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
     }
     if (probability == 0.0) continue;
     if (probability < min_probability_) {
-      faint.emplace_back(target_saliency, probability);
+      if (faint_probability != nullptr) faint.emplace_back(target_saliency, probability);
       continue;
     }
     const Pose3& target_pose = snapshot.mean(target);

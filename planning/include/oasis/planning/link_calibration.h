@@ -79,7 +79,7 @@ struct LinkCalibrationOptions {
   // under the identity (each bin's prior mean its mean prediction; prior_strength.h),
   // prior_strength when none beats it. Default false: one w for all bins, chosen where most
   // bins agree with the identity, let the few that do not chase the latest regime (on basin-band
-  // the mid-range bins then predicted 0.45 where 0.12 came true; docs/predictions.md §2).
+  // the largest reliability gap went from 0.13 to 0.36; docs/predictions.md §2).
   bool fit_prior_strength = false;
 
   Status Validate() const;  // names the field and its value

@@ -116,7 +116,9 @@ struct PlanResult {
   double revisit_distance = 0.0;       // d(P)
   double explore_uncertainty = 0.0;    // U (as predicted_uncertainty) and C of continuing to explore
   double explore_cost = 0.0;
-  double expected_registrations = 0.0; // Σ P_L along the selected path
+  // Σ P_L along the selected path, each times its pose's share of a keyframe, faint attempts
+  // included (EdgeInformation::expected_registrations).
+  double expected_registrations = 0.0;
   // With a horizon (horizon_length > 0): E[Ū_H] after the selected path and after exploring, the
   // U the costs score; 0 without one.
   double horizon_uncertainty = 0.0;

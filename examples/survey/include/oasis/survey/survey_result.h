@@ -93,7 +93,7 @@ struct PlanningEventRecord {
   double predicted_uncertainty = 0.0;  // E[U] over the registrations' outcomes
   double weighted_uncertainty = 0.0;   // U of the P_L-weighted information (METHOD §5)
   double predicted_length = 0.0;     // metres to the end of the look-ahead
-  double expected_registrations = 0.0;  // Σ P_L of the registrations the selected path proposes
+  double expected_registrations = 0.0;  // the plan's PlanResult::expected_registrations
   // Measured when the vehicle reaches the end of the look-ahead: NaN if the survey ended first or
   // the next planning event came before (superseded: the plan was not carried out whole).
   double actual_uncertainty = 0.0;
