@@ -120,19 +120,29 @@ int Main() {
       bins[k] += runs[i]->link_reliability[k];
     }
   }
-  std::printf("\nreliability (all attempts, all seeds)\n%-12s %9s %10s %9s %8s\n", "P_L bin", "attempts",
-              "predicted", "observed", "|o-p|");
+  // z: the gap in standard errors of the observed frequency, were the predictions calibrated
+  // (sqrt(p (1 − p)/n) at the bin's mean prediction p): how much of a gap is noise.
+  std::printf("\nreliability (all attempts, all seeds)\n%-12s %9s %10s %9s %8s %6s\n", "P_L bin", "attempts",
+              "predicted", "observed", "|o-p|", "z");
   double worst = 0.0;
+  int counted = 0, beyond_two = 0;
   for (const ProbabilityBins::Bin& bin : bins) {
     if (bin.predictions == 0) continue;
-    const double gap = std::abs(bin.observed() - bin.mean_predicted());
-    if (bin.predictions >= survey::kReliabilityMinAttempts) worst = std::max(worst, gap);
-    std::printf("[%.1f, %.1f)  %9d %10.3f %9.3f %8.3f%s\n", bin.low, bin.high, bin.predictions,
-                bin.mean_predicted(), bin.observed(), gap,
-                bin.predictions >= survey::kReliabilityMinAttempts ? "" : "  (few)");
+    const double p = bin.mean_predicted();
+    const double gap = std::abs(bin.observed() - p);
+    const double z = gap / std::sqrt(std::max(p * (1.0 - p), 1e-12) / bin.predictions);
+    const bool enough = bin.predictions >= survey::kReliabilityMinAttempts;
+    if (enough) {
+      worst = std::max(worst, gap);
+      ++counted;
+      beyond_two += z > 2.0;
+    }
+    std::printf("[%.1f, %.1f)  %9d %10.3f %9.3f %8.3f %6.1f%s\n", bin.low, bin.high, bin.predictions, p,
+                bin.observed(), gap, z, enough ? "" : "  (few)");
   }
-  std::printf("largest |observed - predicted| over bins with >= %d attempts: %.3f\n",
-              survey::kReliabilityMinAttempts, worst);
+  std::printf("largest |observed - predicted| over bins with >= %d attempts: %.3f; %d of those %d bins "
+              "are more than 2 standard errors off\n",
+              survey::kReliabilityMinAttempts, worst, beyond_two, counted);
   std::printf("wall time: %.1f s summed over the runs\n", wall);
 
   if (!FLAGS_json.empty()) {
@@ -146,6 +156,8 @@ int Main() {
     json.Key("actual_registrations").Int(pooled.actual_registrations);
     json.Key("actual_registrations_to_map").Int(pooled.actual_registrations_to_map);
     json.Key("largest_reliability_gap").Double(worst);
+    json.Key("reliability_bins_counted").Int(counted);
+    json.Key("reliability_bins_beyond_two_standard_errors").Int(beyond_two);
     json.Key("wall_seconds").Double(wall);
     json.EndObject();
     const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");

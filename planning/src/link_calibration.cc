@@ -11,6 +11,8 @@
 namespace oasis {
 namespace {
 constexpr int kMaxBins = 1000;
+constexpr int kMaxContexts = 100;
+constexpr int kFitBins = 100;
 constexpr double kMaxPriorStrength = 1e9;
 }  // namespace
 
@@ -63,6 +65,12 @@ Status LinkCalibrationOptions::Validate() const {
   } else if (!(prior_strength > 0.0 && prior_strength <= kMaxPriorStrength)) {
     message << "LinkCalibrationOptions.prior_strength must be in (0, " << kMaxPriorStrength
             << "], got " << prior_strength;
+  } else if (!(logit_penalty > 0.0 && logit_penalty <= kMaxPriorStrength)) {
+    message << "LinkCalibrationOptions.logit_penalty must be in (0, " << kMaxPriorStrength
+            << "], got " << logit_penalty;
+  } else if (contexts < 1 || contexts > kMaxContexts) {
+    message << "LinkCalibrationOptions.contexts must be in [1, " << kMaxContexts << "], got "
+            << contexts;
   } else {
     return Status::Ok();
   }
@@ -71,58 +79,85 @@ Status LinkCalibrationOptions::Validate() const {
 
 LinkCalibration::LinkCalibration() : LinkCalibration(LinkCalibrationOptions{}, ProbabilityBins()) {}
 
-LinkCalibration::LinkCalibration(const LinkCalibrationOptions& options, ProbabilityBins outcomes)
-    : options_(options), outcomes_(std::move(outcomes)) {
-  Fit();
+LinkCalibration::LinkCalibration(const LinkCalibrationOptions& options, const ProbabilityBins& empty)
+    : options_(options),
+      maps_(options.contexts, Map{empty, *ProbabilityBins::Create(kFitBins), PriorLevel{}, {}, {}, 0.0}) {
+  for (Map& map : maps_) Fit(&map);
 }
 
 StatusOr<LinkCalibration> LinkCalibration::Create(const LinkCalibrationOptions& options) {
   OASIS_RETURN_IF_ERROR(options.Validate());
   OASIS_ASSIGN_OR_RETURN(ProbabilityBins outcomes, ProbabilityBins::Create(options.bins));
-  return LinkCalibration(options, std::move(outcomes));
+  return LinkCalibration(options, outcomes);
 }
 
-Status LinkCalibration::Record(double predicted, bool success) {
-  OASIS_RETURN_IF_ERROR(outcomes_.Add(predicted, success));
-  Fit();
+int LinkCalibration::ContextOf(double relative_variance) const {
+  const double r = std::isnan(relative_variance) ? 1.0 : std::clamp(relative_variance, 0.0, 1.0);
+  return std::min(static_cast<int>(r * options_.contexts), options_.contexts - 1);
+}
+
+int LinkCalibration::predictions() const {
+  int total = 0;
+  for (const Map& map : maps_) total += map.outcomes.predictions();
+  return total;
+}
+
+Status LinkCalibration::Record(double predicted, bool success, double relative_variance) {
+  Map& map = maps_[ContextOf(relative_variance)];
+  OASIS_RETURN_IF_ERROR(map.outcomes.Add(predicted, success));
+  OASIS_RETURN_IF_ERROR(map.fine.Add(predicted, success));
+  Fit(&map);
   return Status::Ok();
 }
 
-void LinkCalibration::Fit() {
-  const std::vector<ProbabilityBins::Bin>& bins = outcomes_.bins();
+void LinkCalibration::Fit(Map* map) const {
+  if (options_.form == LinkCalibrationOptions::Form::kLogitLinear) {
+    std::vector<BinOutcomes> outcomes;
+    for (const ProbabilityBins::Bin& bin : map->fine.bins()) {
+      if (bin.predictions > 0) outcomes.push_back({bin.predictions, bin.successes, bin.mean_predicted()});
+    }
+    map->logit_linear = FitPriorLevel(outcomes, options_.logit_penalty, map->logit_linear);
+    return;
+  }
+  const std::vector<ProbabilityBins::Bin>& bins = map->outcomes.bins();
   const int count = static_cast<int>(bins.size());
-  prior_strength_ = options_.prior_strength;
+  map->prior_strength = options_.prior_strength;
   if (options_.fit_prior_strength) {
     std::vector<BinOutcomes> outcomes;
     for (const ProbabilityBins::Bin& bin : bins) {
       if (bin.predictions > 0) outcomes.push_back({bin.predictions, bin.successes, bin.mean_predicted()});
     }
-    prior_strength_ = MostLikelyPriorStrength(outcomes, DefaultPriorStrengthCandidates(), options_.prior_strength);
+    map->prior_strength =
+        MostLikelyPriorStrength(outcomes, DefaultPriorStrengthCandidates(), options_.prior_strength);
   }
-  const double w = prior_strength_;
-  knots_.resize(count);
-  values_.resize(count);
+  const double w = map->prior_strength;
+  std::vector<double>& knots = map->knots;
+  std::vector<double>& values = map->values;
+  knots.resize(count);
+  values.resize(count);
   std::vector<double> weights(count);
   for (int k = 0; k < count; ++k) {
     const ProbabilityBins::Bin& bin = bins[k];
     const double centre = 0.5 * (bin.low + bin.high);
     weights[k] = bin.predictions + w;
-    knots_[k] = (bin.predicted_sum + w * centre) / weights[k];
-    values_[k] = (bin.successes + w * centre) / weights[k];
+    knots[k] = (bin.predicted_sum + w * centre) / weights[k];
+    values[k] = (bin.successes + w * centre) / weights[k];
   }
   std::vector<planning_internal::PooledBlock> blocks;
-  planning_internal::FitNondecreasing(values_.data(), weights.data(), count, 1, &blocks);
+  planning_internal::FitNondecreasing(values.data(), weights.data(), count, 1, &blocks);
 }
 
-double LinkCalibration::Calibrate(double predicted) const {
+double LinkCalibration::Calibrate(double predicted, double relative_variance) const {
   if (std::isnan(predicted)) return predicted;
+  const Map& map = maps_[ContextOf(relative_variance)];
   const double p = std::clamp(predicted, 0.0, 1.0);
+  if (options_.form == LinkCalibrationOptions::Form::kLogitLinear) return map.logit_linear.Apply(p);
   // The pieces of (0, 0), (x_0, y_0), …, (x_B−1, y_B−1), (1, 1); knots lie in their bins, so
   // they increase.
   double x_left = 0.0, y_left = 0.0;
-  for (size_t k = 0; k <= knots_.size(); ++k) {
-    const double x_right = k < knots_.size() ? knots_[k] : 1.0;
-    const double y_right = k < knots_.size() ? values_[k] : 1.0;
+  for (size_t k = 0; k <= map.knots.size(); ++k) {
+    const double x_right = k < map.knots.size() ? map.knots[k] : 1.0;
+    const double y_right = k < map.knots.size() ? map.values[k] : 1.0;
     if (p <= x_right) {
       if (x_right <= x_left) return y_right;
       return y_left + (y_right - y_left) * (p - x_left) / (x_right - x_left);

@@ -216,6 +216,9 @@ Status LinkModelOptions::Validate() const {
   } else if (!(prior_strength > 0.0 && prior_strength <= kMaxPriorStrength)) {
     message << "LinkModelOptions.prior_strength must be in (0, " << kMaxPriorStrength << "], got "
             << prior_strength;
+  } else if (!(prior_level_penalty > 0.0 && prior_level_penalty <= kMaxPriorStrength)) {
+    message << "LinkModelOptions.prior_level_penalty must be in (0, " << kMaxPriorStrength
+            << "], got " << prior_level_penalty;
   } else if (prior_table.size() != 0 &&
              (prior_table.rows() != bins || prior_table.cols() != bins)) {
     message << "LinkModelOptions.prior_table must be empty or " << bins << " x " << bins
@@ -255,6 +258,7 @@ LinkModel::LinkModel(LinkModelOptions options)
       attempts_(Eigen::MatrixXi::Zero(options_.bins, options_.bins)),
       successes_(Eigen::MatrixXi::Zero(options_.bins, options_.bins)),
       table_(options_.prior_table),
+      prior_(options_.prior_table),
       column_multipliers_(Eigen::MatrixXd::Zero(options_.bins, options_.bins)),
       prior_strength_(options_.prior_strength) {}
 
@@ -313,20 +317,29 @@ Status LinkModel::RecordAttempts(const std::vector<RegistrationAttempt>& attempt
 
 Eigen::MatrixXd LinkModel::PosteriorMean() const {
   // m = p + (s − n p)/(n + w): exactly p in a bin without attempts.
-  const Eigen::ArrayXXd p = options_.prior_table.array();
+  const Eigen::ArrayXXd p = prior_.array();
   const Eigen::ArrayXXd n = attempts_.cast<double>().array();
   const Eigen::ArrayXXd s = successes_.cast<double>().array();
   return (p + (s - n * p) / (n + prior_strength_)).matrix();
 }
 
 void LinkModel::Project() {
-  if (options_.fit_prior_strength) {
-    std::vector<BinOutcomes> bins;
-    for (int j = 0; j < options_.bins; ++j) {
-      for (int i = 0; i < options_.bins; ++i) {
-        if (attempts_(i, j) > 0) bins.push_back({attempts_(i, j), successes_(i, j), options_.prior_table(i, j)});
-      }
+  // The filled bins, against the prior as configured.
+  std::vector<BinOutcomes> bins;
+  std::vector<std::pair<int, int>> where;
+  for (int j = 0; j < options_.bins; ++j) {
+    for (int i = 0; i < options_.bins; ++i) {
+      if (attempts_(i, j) == 0) continue;
+      bins.push_back({attempts_(i, j), successes_(i, j), options_.prior_table(i, j)});
+      where.emplace_back(i, j);
     }
+  }
+  if (options_.fit_prior_level) {
+    prior_level_ = FitPriorLevel(bins, options_.prior_level_penalty, prior_level_);
+    prior_ = options_.prior_table.unaryExpr([&](double p) { return prior_level_.Apply(p); });
+    for (size_t k = 0; k < bins.size(); ++k) bins[k].prior_mean = prior_(where[k].first, where[k].second);
+  }
+  if (options_.fit_prior_strength) {
     prior_strength_ = MostLikelyPriorStrength(bins, DefaultPriorStrengthCandidates(), options_.prior_strength);
   }
   const Eigen::MatrixXd mean = PosteriorMean();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "oasis/factors/camera_registration_factor.h"
@@ -32,17 +33,19 @@ double TargetSaliency(const InformationSnapshot& snapshot, int index) {
 
 StatusOr<LinkProposer> LinkProposer::Create(const PlanningProblem* problem,
                                             const CovarianceRecovery* covariance, int max_links,
-                                            double min_probability) {
+                                            double min_probability, LinkOrder order) {
   OASIS_ASSIGN_OR_RETURN(const Matrix6d current, covariance->Marginal(problem->current_node));
-  return LinkProposer(problem, covariance, max_links, min_probability, current);
+  return LinkProposer(problem, covariance, max_links, min_probability, order, current);
 }
 
 LinkProposer::LinkProposer(const PlanningProblem* problem, const CovarianceRecovery* covariance,
-                           int max_links, double min_probability, Matrix6d current_marginal)
+                           int max_links, double min_probability, LinkOrder order,
+                           Matrix6d current_marginal)
     : problem_(problem),
       covariance_(covariance),
       max_links_(max_links),
       min_probability_(min_probability),
+      order_(order),
       current_marginal_(current_marginal),
       latest_target_time_(std::numeric_limits<double>::infinity()),
       current_position_(Eigen::Vector3d::Zero()),
@@ -63,19 +66,50 @@ StatusOr<Matrix6d> LinkProposer::TargetMarginal(int target_index) const {
   return marginal;
 }
 
+StatusOr<std::optional<double>> LinkProposer::InformationGain(int target,
+                                                              const Pose3& virtual_pose) const {
+  const Pose3& target_pose = problem_->snapshot->mean(target);
+  auto measurement = CameraRegistrationFactor::Predict(target_pose, virtual_pose, problem_->T_v_c);
+  if (!measurement.ok()) return std::optional<double>();
+  auto factor = CameraRegistrationFactor::Create(*measurement, problem_->registration_information,
+                                                 problem_->T_v_c);
+  if (!factor.ok()) return factor.status();
+  const Pose3* poses[2] = {&target_pose, &virtual_pose};
+  FactorInformation information;
+  if (!ComputeFactorInformation(*factor, poses, 1.0, &information)) return std::optional<double>();
+  OASIS_ASSIGN_OR_RETURN(const Matrix6d target_marginal, TargetMarginal(target));
+  // ½ log|I + J Σ Jᵀ| = ½ log|I + Σ^½ JᵀJ Σ^½|, computed on the 12×12 information JᵀJ.
+  Eigen::Matrix<double, 12, 12> JtJ;
+  JtJ << information.blocks[0][0], information.blocks[0][1], information.blocks[1][0],
+      information.blocks[1][1];
+  Eigen::Matrix<double, 12, 12> sigma = Eigen::Matrix<double, 12, 12>::Zero();
+  sigma.topLeftCorner<6, 6>() = target_marginal;
+  sigma.bottomRightCorner<6, 6>() = current_marginal_;
+  const Eigen::Matrix<double, 12, 12> M =
+      Eigen::Matrix<double, 12, 12>::Identity() + sigma * JtJ;  // det(I + ΣJᵀJ) = det(I + JΣJᵀ)
+  return std::optional<double>(0.5 * std::log(std::max(M.determinant(), 1.0)));
+}
+
 StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_pose,
                                                           double* faint_probability) const {
   const InformationSnapshot& snapshot = *problem_->snapshot;
   OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction predicted,
                          problem_->saliency->Predict(virtual_pose.translation));
+  const double relative_variance = problem_->saliency->RelativeVariance(predicted);
   // The earliest the robot can be at the virtual pose: it travels at least the straight line.
   const double travel_time =
       problem_->vehicle_speed > 0.0
           ? (virtual_pose.translation - current_position_).norm() / problem_->vehicle_speed
           : 0.0;
   const double latest_target_time = latest_target_time_ + travel_time;
-  std::vector<ProposedLink> links;
-  std::vector<std::pair<double, double>> faint;  // (S_Lt, P_L) of the targets below the floor
+  // Every target the robot could try from here, with its P_L.
+  struct Target {
+    int index;
+    double saliency;
+    double distance;
+    double probability;
+  };
+  std::vector<Target> targets;
   for (int target : keyframes_->WithinRadius(virtual_pose.translation, problem_->footprint_radius)) {
     if (snapshot.metadata(target).time > latest_target_time) continue;  // too recent (NaN passes)
     const double target_saliency = TargetSaliency(snapshot, target);
@@ -83,34 +117,31 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
                            problem_->link_model->LinkProbability(target_saliency, predicted.mean,
                                                                  predicted.variance));
     if (problem_->link_calibration != nullptr) {
-      probability = problem_->link_calibration->Calibrate(probability);
+      probability = problem_->link_calibration->Calibrate(probability, relative_variance);
     }
     if (probability == 0.0) continue;
-    if (probability < min_probability_) {
-      if (faint_probability != nullptr) faint.emplace_back(target_saliency, probability);
+    const double distance = (snapshot.position(target) - virtual_pose.translation).norm();
+    targets.push_back(Target{target, target_saliency, distance, probability});
+  }
+  const auto most_salient = [](const Target& a, const Target& b) {
+    return a.saliency != b.saliency ? a.saliency > b.saliency : a.distance < b.distance;
+  };
+  // With kSaliency the robot tries its most salient targets whatever their gain: only those
+  // `max_links` are candidates (faint or modelled).
+  if (order_ == LinkOrder::kSaliency && static_cast<int>(targets.size()) > max_links_) {
+    std::partial_sort(targets.begin(), targets.begin() + max_links_, targets.end(), most_salient);
+    targets.resize(max_links_);
+  }
+  std::vector<ProposedLink> links;
+  std::vector<Target> faint;  // the targets below the floor
+  for (const Target& target : targets) {
+    if (target.probability < min_probability_) {
+      if (faint_probability != nullptr) faint.push_back(target);
       continue;
     }
-    const Pose3& target_pose = snapshot.mean(target);
-    auto measurement = CameraRegistrationFactor::Predict(target_pose, virtual_pose, problem_->T_v_c);
-    if (!measurement.ok()) continue;  // no baseline: nothing a registration could measure
-    auto factor = CameraRegistrationFactor::Create(*measurement, problem_->registration_information,
-                                                   problem_->T_v_c);
-    if (!factor.ok()) return factor.status();
-    const Pose3* poses[2] = {&target_pose, &virtual_pose};
-    FactorInformation information;
-    if (!ComputeFactorInformation(*factor, poses, 1.0, &information)) continue;
-    OASIS_ASSIGN_OR_RETURN(const Matrix6d target_marginal, TargetMarginal(target));
-    // ½ log|I + J Σ Jᵀ| = ½ log|I + Σ^½ JᵀJ Σ^½|, computed on the 12×12 information JᵀJ.
-    Eigen::Matrix<double, 12, 12> JtJ;
-    JtJ << information.blocks[0][0], information.blocks[0][1], information.blocks[1][0],
-        information.blocks[1][1];
-    Eigen::Matrix<double, 12, 12> sigma = Eigen::Matrix<double, 12, 12>::Zero();
-    sigma.topLeftCorner<6, 6>() = target_marginal;
-    sigma.bottomRightCorner<6, 6>() = current_marginal_;
-    const Eigen::Matrix<double, 12, 12> M =
-        Eigen::Matrix<double, 12, 12>::Identity() + sigma * JtJ;  // det(I + ΣJᵀJ) = det(I + JΣJᵀ)
-    const double gain = 0.5 * std::log(std::max(M.determinant(), 1.0));
-    links.push_back(ProposedLink{target, target_saliency * gain, probability});
+    OASIS_ASSIGN_OR_RETURN(const std::optional<double> gain, InformationGain(target.index, virtual_pose));
+    if (!gain.has_value()) continue;  // no baseline: nothing a registration could measure
+    links.push_back(ProposedLink{target.index, target.saliency * *gain, target.probability});
   }
   std::stable_sort(links.begin(), links.end(), [](const ProposedLink& a, const ProposedLink& b) {
     return a.score > b.score;
@@ -119,10 +150,9 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
   // The attempts left after the modelled links are faint ones, the most salient targets first.
   if (faint_probability != nullptr) {
     const size_t slots = std::min(faint.size(), static_cast<size_t>(max_links_) - links.size());
-    std::partial_sort(faint.begin(), faint.begin() + slots, faint.end(),
-                      [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::partial_sort(faint.begin(), faint.begin() + slots, faint.end(), most_salient);
     *faint_probability = 0.0;
-    for (size_t k = 0; k < slots; ++k) *faint_probability += faint[k].second;
+    for (size_t k = 0; k < slots; ++k) *faint_probability += faint[k].probability;
   }
   return links;
 }

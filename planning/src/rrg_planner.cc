@@ -98,7 +98,8 @@ Status RrgPlanner::Setup(PlanningProblem problem) {
   OASIS_ASSIGN_OR_RETURN(LinkProposer proposer,
                          LinkProposer::Create(problem_copy.get(), covariance_ptr.get(),
                                               options_.max_links_per_pose,
-                                              options_.min_link_probability));
+                                              options_.min_link_probability,
+                                              options_.link_order));
   if (options_.evaluator == RrgPlannerOptions::Evaluator::kReduced) {
     OASIS_ASSIGN_OR_RETURN(ReducedPathEvaluator evaluator,
                            ReducedPathEvaluator::Create(covariance_ptr.get(),

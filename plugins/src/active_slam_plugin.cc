@@ -61,6 +61,15 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   OASIS_ASSIGN_OR_RETURN(o.max_links_per_pose, config.GetInt("links", o.max_links_per_pose));
   OASIS_ASSIGN_OR_RETURN(o.min_link_probability,
                          config.GetDouble("min_link_probability", o.min_link_probability));
+  OASIS_ASSIGN_OR_RETURN(const std::string link_order, config.GetString("link_order", "gain"));
+  if (link_order == "gain") {
+    o.link_order = LinkOrder::kGainTimesSaliency;
+  } else if (link_order == "saliency") {
+    o.link_order = LinkOrder::kSaliency;
+  } else {
+    return InvalidArgumentError("config key 'link_order': expected gain or saliency, got '" +
+                                link_order + "'");
+  }
   OASIS_ASSIGN_OR_RETURN(o.expected_uncertainty_samples,
                          config.GetInt("expected_uncertainty_samples", o.expected_uncertainty_samples));
   OASIS_ASSIGN_OR_RETURN(o.horizon_length, config.GetDouble("horizon", o.horizon_length));
@@ -199,21 +208,23 @@ Status ActiveSlamPlugin::RecordRegistrationAttempt(double target_saliency,
 Status ActiveSlamPlugin::RecordRegistrationAttempt(const RegistrationAttempt& attempt) {
   // The prediction first, from the models as they stand before this outcome.
   double predicted = std::nan("");
+  double relative_variance = std::nan("");
   // (A saliency out of range is refused by RecordAttempt below, before anything is recorded.)
   if (saliency_ != nullptr && attempt.position.allFinite()) {
     OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction at, saliency_->Predict(attempt.position));
     OASIS_ASSIGN_OR_RETURN(predicted, link_model_->LinkProbability(attempt.target_saliency,
                                                                    at.mean, at.variance));
+    relative_variance = saliency_->RelativeVariance(at);
   }
   OASIS_RETURN_IF_ERROR(
       link_model_->RecordAttempt(attempt.target_saliency, attempt.virtual_saliency, attempt.success));
   if (std::isnan(predicted)) return Status::Ok();
+  const double calibrated = link_calibration_->Calibrate(predicted, relative_variance);
   VLOG(2) << "active_slam: attempt S_t " << attempt.target_saliency << " S_v "
-          << attempt.virtual_saliency << " P_L " << predicted << " calibrated "
-          << link_calibration_->Calibrate(predicted) << " success " << attempt.success;
-  OASIS_RETURN_IF_ERROR(
-      link_reliability_.Add(link_calibration_->Calibrate(predicted), attempt.success));
-  return link_calibration_->Record(predicted, attempt.success);
+          << attempt.virtual_saliency << " relative variance " << relative_variance << " P_L "
+          << predicted << " calibrated " << calibrated << " success " << attempt.success;
+  OASIS_RETURN_IF_ERROR(link_reliability_.Add(calibrated, attempt.success));
+  return link_calibration_->Record(predicted, attempt.success, relative_variance);
 }
 
 SurveyRegion ActiveSlamPlugin::RegionFor(const Pose3& current) const {

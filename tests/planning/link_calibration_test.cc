@@ -16,10 +16,16 @@ TEST(LinkCalibrationTest, IsTheIdentityWithoutOutcomes) {
   EXPECT_TRUE(std::isnan(calibration.Calibrate(std::nan(""))));
 }
 
-// Predictions that come true at a third of their stated probability: the map learns the factor
-// where the outcomes are, stays monotone, and keeps c(0) = 0 and c(1) = 1.
+// Binned: predictions that come true at a third of their stated probability: the map learns the
+// factor where the outcomes are, stays monotone, and keeps c(0) = 0 and c(1) = 1.
+LinkCalibration Binned() {
+  LinkCalibrationOptions options;
+  options.form = LinkCalibrationOptions::Form::kBinned;
+  return *LinkCalibration::Create(options);
+}
+
 TEST(LinkCalibrationTest, LearnsTheObservedFrequencyAndStaysMonotone) {
-  LinkCalibration calibration;
+  LinkCalibration calibration = Binned();
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (int k = 0; k < 20000; ++k) {
@@ -40,7 +46,7 @@ TEST(LinkCalibrationTest, LearnsTheObservedFrequencyAndStaysMonotone) {
 
 // A frequency that falls with the prediction (impossible for a monotone map) is pooled flat.
 TEST(LinkCalibrationTest, PoolsViolatorsIntoAMonotoneMap) {
-  LinkCalibration calibration;
+  LinkCalibration calibration = Binned();
   for (int k = 0; k < 500; ++k) {
     ASSERT_TRUE(calibration.Record(0.25, k % 10 < 6).ok());  // 60 %
     ASSERT_TRUE(calibration.Record(0.65, k % 10 < 2).ok());  // 20 %
@@ -67,6 +73,86 @@ TEST(LinkCalibrationTest, RefusesBadInputByName) {
   options = LinkCalibrationOptions();
   options.bins = 0;
   EXPECT_FALSE(LinkCalibration::Create(options).ok());
+}
+
+// Predictions that come true as stated where the GP knows the saliency, and far more often where
+// it knows nothing (σ(1.5 + 1.2 logit p)): each context learns its own map, and neither spoils the
+// other's.
+TEST(LinkCalibrationTest, CalibratesEachContextApart) {
+  LinkCalibration calibration;
+  ASSERT_EQ(calibration.options().form, LinkCalibrationOptions::Form::kBinned);
+  const PriorLevel truth{1.5, 1.2};
+  ASSERT_EQ(calibration.options().contexts, 3);
+  EXPECT_EQ(calibration.ContextOf(0.0), 0);
+  EXPECT_EQ(calibration.ContextOf(0.5), 1);
+  EXPECT_EQ(calibration.ContextOf(1.0), 2);
+  EXPECT_EQ(calibration.ContextOf(std::nan("")), 2);  // unknown: as if nothing were known
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (int k = 0; k < 20000; ++k) {
+    const double known = uniform(rng), unknown = 0.3 * uniform(rng);
+    ASSERT_TRUE(calibration.Record(known, uniform(rng) < known, 0.05).ok());
+    ASSERT_TRUE(calibration.Record(unknown, uniform(rng) < truth.Apply(unknown), 0.95).ok());
+  }
+  for (double p : {0.15, 0.45, 0.75}) EXPECT_NEAR(calibration.Calibrate(p, 0.05), p, 0.02) << p;
+  for (double p : {0.05, 0.15, 0.25}) {
+    EXPECT_NEAR(calibration.Calibrate(p, 0.95), truth.Apply(p), 0.03) << p;
+  }
+  for (double p : {0.15, 0.45}) EXPECT_NEAR(calibration.Calibrate(p, 0.5), p, 1e-12);  // no outcomes
+  EXPECT_EQ(calibration.outcomes(0).predictions(), 20000);
+  EXPECT_EQ(calibration.outcomes(1).predictions(), 0);
+  EXPECT_EQ(calibration.predictions(), 40000);
+  LinkCalibrationOptions options;
+  options.contexts = 0;
+  const StatusOr<LinkCalibration> refused = LinkCalibration::Create(options);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.status().message().find("LinkCalibrationOptions.contexts must be in [1, 100], got 0"),
+            std::string::npos)
+      << refused.status().message();
+}
+
+LinkCalibration OfForm(LinkCalibrationOptions::Form form) {
+  LinkCalibrationOptions options;
+  options.form = form;
+  return *LinkCalibration::Create(options);
+}
+
+// Logit-linear: a map too flat is steepened from a few hundred outcomes (where a binned map with
+// w = 10 per bin at the identity would still sit near it), stays increasing, keeps c(0) = 0 and
+// c(1) = 1, and is the identity without outcomes.
+TEST(LinkCalibrationTest, LogitLinearLearnsFromFewOutcomes) {
+  LinkCalibration calibration = OfForm(LinkCalibrationOptions::Form::kLogitLinear);
+  for (double p : {0.03, 0.4, 0.9}) EXPECT_NEAR(calibration.Calibrate(p), p, 1e-12);
+  const PriorLevel truth{0.8, 1.8};
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  LinkCalibration binned = Binned();
+  for (int k = 0; k < 300; ++k) {
+    const double predicted = 0.05 + 0.9 * uniform(rng);
+    const bool success = uniform(rng) < truth.Apply(predicted);
+    ASSERT_TRUE(calibration.Record(predicted, success).ok());
+    ASSERT_TRUE(binned.Record(predicted, success).ok());
+  }
+  double logit_error = 0.0, binned_error = 0.0;
+  for (double p : {0.15, 0.3, 0.5, 0.7}) {
+    logit_error = std::max(logit_error, std::abs(calibration.Calibrate(p) - truth.Apply(p)));
+    binned_error = std::max(binned_error, std::abs(binned.Calibrate(p) - truth.Apply(p)));
+  }
+  EXPECT_LT(logit_error, 0.06);
+  EXPECT_LT(logit_error, binned_error);
+  double previous = 0.0;
+  for (int k = 0; k <= 1000; ++k) {
+    const double c = calibration.Calibrate(k / 1000.0);
+    EXPECT_GE(c, previous);
+    previous = c;
+  }
+  EXPECT_EQ(calibration.Calibrate(0.0), 0.0);
+  EXPECT_EQ(calibration.Calibrate(1.0), 1.0);
+  LinkCalibrationOptions options;
+  options.logit_penalty = -1.0;
+  const StatusOr<LinkCalibration> refused = LinkCalibration::Create(options);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.status().message().find("logit_penalty"), std::string::npos);
 }
 
 TEST(ProbabilityBinsTest, TalliesPerBin) {

@@ -560,7 +560,9 @@ TEST(LinkModelTest, SingleBinModelIsAConstant) {
   EXPECT_DOUBLE_EQ(model->table()(0, 0), DefaultLinkPrior(0.5, 0.5));
   ASSERT_TRUE(model->RecordAttempt(0.3, 0.9, true).ok());
   const double g = model->table()(0, 0);
-  EXPECT_DOUBLE_EQ(g, (1.0 + 5.0 * DefaultLinkPrior(0.5, 0.5)) / 6.0);
+  // One attempt: the prior weight stays 5 (a tie), the prior in use is the fitted level's.
+  EXPECT_EQ(model->prior_strength(), 5.0);
+  EXPECT_DOUBLE_EQ(g, (1.0 + 5.0 * model->fitted_prior()(0, 0)) / 6.0);
   EXPECT_EQ(model->SuccessProbability(0.0, 1.0), g);
   EXPECT_EQ(*model->LinkProbability(0.2, 0.4, 0.3), g);
   EXPECT_EQ(*model->LinkProbability(0.2, 0.4, 0.0), g);

@@ -123,6 +123,67 @@ TEST(LinkProposerTest, FaintAttemptsFillTheSlotsLeftAndAreCountedNotModelled) {
   EXPECT_GT(poses_with_faint_attempts, 0) << "the check proves nothing";
 }
 
+// LinkOrder::kSaliency: the robot tries its max_links most salient targets (nearest first among
+// equals) whatever their gain. Those of at least min_probability are modelled, best score first;
+// the others of the same few are the faint attempts.
+TEST(LinkProposerTest, BySaliencyTheMostSalientTargetsAreTheAttempts) {
+  auto fixture = testing::MakeSurveyFixture();
+  const PlanningProblem& problem = fixture->problem;
+  const InformationSnapshot& snapshot = *problem.snapshot;
+  auto covariance = CovarianceRecovery::Create(problem.snapshot);
+  ASSERT_TRUE(covariance.ok());
+  const int max_links = 2;
+  auto all = LinkProposer::Create(&problem, &*covariance, 1000, 0.0);
+  ASSERT_TRUE(all.ok());
+  int poses_where_the_orders_differ = 0, poses_with_faint_attempts = 0;
+  for (const Pose3& keyframe : fixture->keyframes) {
+    const Pose3 pose(keyframe.translation + Eigen::Vector3d(0.1, -0.9, 0.0), keyframe.rotation);
+    auto candidates = all->Propose(pose);
+    ASSERT_TRUE(candidates.ok());
+    if (static_cast<int>(candidates->size()) <= max_links) continue;
+    std::vector<ProposedLink> by_saliency = *candidates;
+    const auto saliency = [&](const ProposedLink& link) { return snapshot.metadata(link.target_index).local_saliency; };
+    const auto distance = [&](const ProposedLink& link) {
+      return (snapshot.position(link.target_index) - pose.translation).norm();
+    };
+    std::sort(by_saliency.begin(), by_saliency.end(), [&](const ProposedLink& a, const ProposedLink& b) {
+      return saliency(a) != saliency(b) ? saliency(a) > saliency(b) : distance(a) < distance(b);
+    });
+    by_saliency.resize(max_links);
+    const double floor = 0.5 * (by_saliency.front().probability + by_saliency.back().probability);
+    std::vector<ProposedLink> expected;
+    double expected_faint = 0.0;
+    for (const ProposedLink& link : by_saliency) {
+      if (link.probability >= floor) {
+        expected.push_back(link);
+      } else {
+        expected_faint += link.probability;
+      }
+    }
+    std::stable_sort(expected.begin(), expected.end(),
+                     [](const ProposedLink& a, const ProposedLink& b) { return a.score > b.score; });
+
+    auto proposer = LinkProposer::Create(&problem, &*covariance, max_links, floor, LinkOrder::kSaliency);
+    ASSERT_TRUE(proposer.ok());
+    double faint = -1.0;
+    auto links = proposer->Propose(pose, &faint);
+    ASSERT_TRUE(links.ok());
+    ASSERT_EQ(links->size(), expected.size());
+    for (size_t k = 0; k < expected.size(); ++k) {
+      EXPECT_EQ((*links)[k].target_index, expected[k].target_index);
+      EXPECT_EQ((*links)[k].score, expected[k].score);
+    }
+    EXPECT_NEAR(faint, expected_faint, 1e-15);
+    poses_with_faint_attempts += expected_faint > 0.0;
+    // By gain, the best scores would have been modelled instead.
+    bool same = true;
+    for (int k = 0; k < max_links; ++k) same &= (*candidates)[k].target_index == by_saliency[k].target_index;
+    poses_where_the_orders_differ += !same;
+  }
+  EXPECT_GT(poses_with_faint_attempts, 0) << "the check proves nothing";
+  EXPECT_GT(poses_where_the_orders_differ, 0) << "the two orders agree everywhere: nothing is shown";
+}
+
 TEST(LinkProposerTest, NegativeMinimumAgeIsRefused) {
   auto fixture = testing::MakeSurveyFixture();
   PlanningProblem problem = fixture->problem;

@@ -62,10 +62,15 @@ TEST(PriorStrengthTest, TiesKeepTheFallback) {
 }
 
 // The link model's prior table (0.9 · min(a, b)², 0.27 at (0.55, 0.55)) contradicted by attempts
-// that succeed 90 % of the time: the fitted model gives way, a fixed strength holds back.
+// that succeed 90 % of the time: the fitted model gives way, a fixed strength holds back. (The
+// prior's level is held, so that only its strength can give way: prior_level_test.cc fits both.)
 TEST(PriorStrengthTest, TheLinkModelGivesWayToAttemptsThatContradictItsPrior) {
-  LinkModel fitted;
-  LinkModelOptions fixed_options;
+  LinkModelOptions fitted_options;
+  fitted_options.fit_prior_level = false;
+  StatusOr<LinkModel> fitted_or = LinkModel::Create(fitted_options);
+  ASSERT_TRUE(fitted_or.ok());
+  LinkModel& fitted = *fitted_or;
+  LinkModelOptions fixed_options = fitted_options;
   fixed_options.fit_prior_strength = false;
   StatusOr<LinkModel> fixed = LinkModel::Create(fixed_options);
   ASSERT_TRUE(fixed.ok());
@@ -89,8 +94,11 @@ TEST(PriorStrengthTest, TheLinkModelGivesWayToAttemptsThatContradictItsPrior) {
 // The calibration keeps its fixed w by default; fitted, predictions that come true at half their
 // stated probability choose a weak prior at the identity.
 TEST(PriorStrengthTest, TheCalibrationFitsItsStrengthOnlyWhenAsked) {
-  LinkCalibration fixed;
   LinkCalibrationOptions options;
+  options.form = LinkCalibrationOptions::Form::kBinned;  // the form with a prior strength
+  StatusOr<LinkCalibration> fixed_or = LinkCalibration::Create(options);
+  ASSERT_TRUE(fixed_or.ok());
+  LinkCalibration& fixed = *fixed_or;
   options.fit_prior_strength = true;
   StatusOr<LinkCalibration> fitted = LinkCalibration::Create(options);
   ASSERT_TRUE(fitted.ok());

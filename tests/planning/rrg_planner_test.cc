@@ -307,16 +307,19 @@ TEST(RrgPlannerTest, TheBestRevisitsWaypointsWarmStartTheNextEvent) {
   const int iterations = static_cast<int>(waypoints.size());
   PlanningProblem next = fixture->problem;
   next.first_samples = waypoints;
-  double cost[2];  // after `iterations` iterations: cold, warm
+  // Compared by the search's own ranking, U of the P_L-weighted information (E[U], which the
+  // reported cost uses, is sampled once registrations are many, so it carries sampling noise).
+  double ranked[2];  // after `iterations` iterations: cold, warm
   for (int warm = 0; warm < 2; ++warm) {
     auto result = Plan(options, warm ? next : fixture->problem, iterations);
     ASSERT_TRUE(result.ok()) << result.status().ToString();
-    cost[warm] = result->predicted_cost;
+    ranked[warm] = result->weighted_uncertainty;
   }
-  SCOPED_TRACE(::testing::Message() << waypoints.size() << " waypoints; cold " << cost[0]
-                                    << ", warm " << cost[1] << ", 30 iterations " << best->predicted_cost);
-  EXPECT_LT(cost[1], cost[0]);
-  EXPECT_LE(cost[1], best->predicted_cost * (1.0 + 1e-9));
+  SCOPED_TRACE(::testing::Message() << waypoints.size() << " waypoints; weighted U cold " << ranked[0]
+                                    << ", warm " << ranked[1] << ", 30 iterations "
+                                    << best->weighted_uncertainty);
+  EXPECT_LT(ranked[1], ranked[0]);
+  EXPECT_LE(ranked[1], best->weighted_uncertainty * (1.0 + 1e-9));
 }
 
 // With a horizon, the candidates back on the nominal policy are scored by Ū_H, the mean U over

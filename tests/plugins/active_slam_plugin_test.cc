@@ -78,12 +78,13 @@ TEST(ActiveSlamPluginTest, ScoresEachAttemptAsAPredictionBeforeLearningIt) {
 
   ASSERT_TRUE(plugin.OnSnapshot(fixture->problem.snapshot).ok());
   const SaliencyPrediction at = *plugin.saliency()->Predict(attempt.position);
+  const double relative_variance = plugin.saliency()->RelativeVariance(at);
   const double predicted = *plugin.link_model().LinkProbability(0.9, at.mean, at.variance);
   ASSERT_TRUE(plugin.RecordRegistrationAttempt(attempt).ok());
   ASSERT_EQ(plugin.link_reliability().predictions(), 1);
   EXPECT_NEAR(plugin.link_reliability().predicted_sum(), predicted, 1e-12);  // identity so far
   EXPECT_EQ(plugin.link_reliability().successes(), 1);
-  EXPECT_EQ(plugin.link_calibration().outcomes().predictions(), 1);
+  EXPECT_EQ(plugin.link_calibration().predictions(), 1);
   EXPECT_EQ(plugin.link_model().num_attempts(), 2);
 
   // Failures at the same place: the link model learns them, and the calibration pulls what is
@@ -92,7 +93,7 @@ TEST(ActiveSlamPluginTest, ScoresEachAttemptAsAPredictionBeforeLearningIt) {
   for (int k = 0; k < 30; ++k) ASSERT_TRUE(plugin.RecordRegistrationAttempt(attempt).ok());
   const double raw_now = *plugin.link_model().LinkProbability(0.9, at.mean, at.variance);
   EXPECT_LT(raw_now, predicted);
-  EXPECT_LT(plugin.link_calibration().Calibrate(raw_now), raw_now);
+  EXPECT_LT(plugin.link_calibration().Calibrate(raw_now, relative_variance), raw_now);
   EXPECT_EQ(plugin.link_reliability().predictions(), 31);
   EXPECT_EQ(plugin.link_reliability().successes(), 1);
 
@@ -131,7 +132,12 @@ TEST(ActiveSlamPluginTest, BadConfigNamesTheKey) {
   const Status bad_speed = plugin.Initialize(*speed);
   EXPECT_NE(bad_speed.message().find("'speed'"), std::string::npos) << bad_speed.message();
   EXPECT_NE(bad_speed.message().find("-0.5"), std::string::npos) << bad_speed.message();
-  auto lanes = PluginConfig::Parse("survey_plane = vertical_lanes\nmin_link_age = 12\n");
+  auto order = PluginConfig::Parse("link_order = nearest\n");
+  ASSERT_TRUE(order.ok());
+  const Status bad_order = plugin.Initialize(*order);
+  EXPECT_NE(bad_order.message().find("'link_order'"), std::string::npos) << bad_order.message();
+  EXPECT_NE(bad_order.message().find("nearest"), std::string::npos) << bad_order.message();
+  auto lanes = PluginConfig::Parse("survey_plane = vertical_lanes\nmin_link_age = 12\nlink_order = saliency\n");
   ASSERT_TRUE(lanes.ok());
   EXPECT_TRUE(plugin.Initialize(*lanes).ok());
   auto warm = PluginConfig::Parse("warm_start = yes\n");

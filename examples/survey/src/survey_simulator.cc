@@ -146,6 +146,8 @@ Status SurveySimulator::Impl::SetUpPlugin() {
       {"near_radius", ExactNumber(s.near_radius)},
       {"spacing", ExactNumber(s.keyframe_spacing)},
       {"links", std::to_string(s.links_per_keyframe)},
+      // SLAM tries the most salient overlapping keyframes (SlamSession::ProposeLinks).
+      {"link_order", "saliency"},
       {"min_link_probability", ExactNumber(s.min_link_probability)},
       {"seed", std::to_string(seed_)},
       {"budget_ms", ExactNumber(s.budget_ms)},

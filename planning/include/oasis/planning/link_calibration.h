@@ -16,6 +16,12 @@
 // by weighted pool-adjacent-violators (weights n_k + w), and c(p) interpolates (0, 0), (x_k, y_k)
 // and (1, 1) linearly: continuous, nondecreasing, c(0) = 0, c(1) = 1.
 //
+// A prediction's level can be wrong differently where the GP knows the saliency and where it does
+// not: on ground not yet imaged its conservative prior mean makes P_L low, over mapped ground it
+// is well informed. So the map is fitted per context, C classes of the GP's relative variance at
+// the virtual pose, r = σ²/σ0 ∈ [0, 1] (class ⌊r C⌋, the last closed): the predictions of one
+// class calibrate only that class.
+//
 // ProbabilityBins is the tally behind it, and behind the reliability diagram of a run (predicted
 // probabilities, binned, against the observed success frequency).
 #pragma once
@@ -23,6 +29,7 @@
 #include <vector>
 
 #include "oasis/core/status.h"
+#include "oasis/planning/prior_level.h"
 
 namespace oasis {
 
@@ -81,6 +88,22 @@ struct LinkCalibrationOptions {
   // bins agree with the identity, let the few that do not chase the latest regime (on basin-band
   // the largest reliability gap went from 0.13 to 0.36; docs/predictions.md §2).
   bool fit_prior_strength = false;
+  // The map's form.
+  //  kBinned (default): the binned monotone regression above, w pseudo-attempts per bin at the
+  //   identity. Bins of a run's mid-range hold 10–20 attempts, so w = 10 holds it near the
+  //   identity for much of a run: slow to learn, and so slow to be misled by a regime that ends
+  //   (basin-band's salient first trackline).
+  //  kLogitLinear: c(p) = σ(a + b logit p), (a, b) the penalized likelihood fit of the context's
+  //   outcomes (prior_level.h; penalty λ/2 (a² + (b − 1)²) at the identity, λ = logit_penalty).
+  //   Two numbers per context, so a run's few hundred attempts move it, and it corrects a map
+  //   too flat or too steep as well as one too low; but it follows an early regime as readily
+  //   (docs/predictions.md §2c has both measured).
+  enum class Form { kBinned, kLogitLinear };
+  Form form = Form::kBinned;
+  double logit_penalty = 1.0;  // (0, 1e9]
+  // C, the classes of the GP's relative variance that are calibrated apart. Default 3 (our
+  // choice: mapped, partly known and unknown ground), range [1, 100].
+  int contexts = 3;
 
   Status Validate() const;  // names the field and its value
 };
@@ -92,30 +115,43 @@ class LinkCalibration {
   LinkCalibration();
   static StatusOr<LinkCalibration> Create(const LinkCalibrationOptions& options);
 
-  // Records a prediction and its outcome and refits the map (O(bins)). InvalidArgument for a
-  // prediction outside [0, 1] (nothing recorded).
-  Status Record(double predicted, bool success);
+  // Records a prediction and its outcome, made where the GP's relative variance was
+  // `relative_variance` (σ²/σ0, clamped to [0, 1]; NaN counts as 1: unknown), and refits that
+  // context's map (O(bins)). InvalidArgument for a prediction outside [0, 1] (nothing recorded).
+  Status Record(double predicted, bool success, double relative_variance = 0.0);
 
-  // c(predicted); predicted is clamped to [0, 1], NaN stays NaN.
-  double Calibrate(double predicted) const;
+  // c(predicted) in the context of `relative_variance`; predicted is clamped to [0, 1], NaN
+  // stays NaN.
+  double Calibrate(double predicted, double relative_variance = 0.0) const;
 
   const LinkCalibrationOptions& options() const { return options_; }
-  const ProbabilityBins& outcomes() const { return outcomes_; }
-  // The map's knots and values (x_k, y_k), k < bins, after the monotone projection.
-  const std::vector<double>& knots() const { return knots_; }
-  const std::vector<double>& values() const { return values_; }
-  // The w in use: options().prior_strength, or the fitted one.
-  double prior_strength() const { return prior_strength_; }
+  // The context class of a relative variance, in [0, contexts).
+  int ContextOf(double relative_variance) const;
+  // Predictions recorded, over all contexts.
+  int predictions() const;
+  // Per context (0 ≤ context < options().contexts): the outcomes; with kBinned, the map's knots
+  // and values (x_k, y_k), k < bins, after the monotone projection, and the w in use
+  // (options().prior_strength, or the fitted one); with kLogitLinear, its (a, b).
+  const ProbabilityBins& outcomes(int context = 0) const { return maps_[context].outcomes; }
+  const std::vector<double>& knots(int context = 0) const { return maps_[context].knots; }
+  const std::vector<double>& values(int context = 0) const { return maps_[context].values; }
+  double prior_strength(int context = 0) const { return maps_[context].prior_strength; }
+  const PriorLevel& logit_linear(int context = 0) const { return maps_[context].logit_linear; }
 
  private:
-  LinkCalibration(const LinkCalibrationOptions& options, ProbabilityBins outcomes);
-  void Fit();
+  struct Map {
+    ProbabilityBins outcomes;
+    ProbabilityBins fine;  // 100 bins: the logit-linear fit's data
+    PriorLevel logit_linear;
+    std::vector<double> knots;
+    std::vector<double> values;
+    double prior_strength = 0.0;
+  };
+  LinkCalibration(const LinkCalibrationOptions& options, const ProbabilityBins& empty);
+  void Fit(Map* map) const;
 
   LinkCalibrationOptions options_;
-  ProbabilityBins outcomes_;
-  std::vector<double> knots_;
-  std::vector<double> values_;
-  double prior_strength_ = 0.0;
+  std::vector<Map> maps_;
 };
 
 }  // namespace oasis

@@ -35,6 +35,7 @@
 #include <Eigen/Core>
 
 #include "oasis/core/status.h"
+#include "oasis/planning/prior_level.h"
 
 namespace oasis {
 
@@ -82,6 +83,15 @@ struct LinkModelOptions {
   // outcomes under the prior table (prior_strength.h), prior_strength when none beats it. A prior
   // the attempts contradict then gives way quickly; one they bear out holds. Default true.
   bool fit_prior_strength = true;
+  // Fit the prior table's level and contrast to the attempts, before the prior weight: the prior
+  // in use is σ(a + b logit prior_table), (a, b) the penalized likelihood fit of the recorded
+  // outcomes (prior_level.h). A prior whose shape is right but whose level is a guess then rises
+  // or falls with the attempts, and empty bins follow the filled ones instead of holding them
+  // back through the monotone projection. Default true.
+  bool fit_prior_level = true;
+  // λ of that fit: the penalty λ/2 (a² + (b − 1)²) that keeps the prior as given until outcomes
+  // outweigh it. Default 1, range (0, 1e9].
+  double prior_level_penalty = 1.0;
   // Prior success probability per bin: bins × bins, rows target saliency, columns virtual
   // saliency, entries in [0, 1], nondecreasing along rows and columns. Empty (default): the
   // DefaultLinkPrior sampled at the bin centres (SampleLinkPrior).
@@ -136,6 +146,9 @@ class LinkModel {
   double BinCentre(int i) const { return (i + 0.5) / options_.bins; }
 
   const Eigen::MatrixXd& prior_table() const { return options_.prior_table; }
+  // The prior in use: prior_table, or its fitted transform (fit_prior_level), and that transform.
+  const Eigen::MatrixXd& fitted_prior() const { return prior_; }
+  const PriorLevel& prior_level() const { return prior_level_; }
   // The prior weight in use: options().prior_strength, or the fitted one.
   double prior_strength() const { return prior_strength_; }
   // Recorded attempts and successes per bin (rows target, columns virtual saliency).
@@ -143,7 +156,8 @@ class LinkModel {
   const Eigen::MatrixXi& successes() const { return successes_; }
   int num_attempts() const { return num_attempts_; }
   int num_successes() const { return num_successes_; }
-  // m_ij = (s_ij + w p_ij)/(n_ij + w), w = prior_strength(), before the monotone projection.
+  // m_ij = (s_ij + w p_ij)/(n_ij + w), w = prior_strength(), p = fitted_prior(), before the
+  // monotone projection.
   Eigen::MatrixXd PosteriorMean() const;
   // g at the bin centres: the monotone projection of PosteriorMean().
   const Eigen::MatrixXd& table() const { return table_; }
@@ -158,6 +172,8 @@ class LinkModel {
   Eigen::MatrixXi attempts_;
   Eigen::MatrixXi successes_;
   Eigen::MatrixXd table_;
+  Eigen::MatrixXd prior_;  // the prior in use
+  PriorLevel prior_level_;
   // The projection's dual (column-constraint multipliers), kept to warm-start the next one.
   Eigen::MatrixXd column_multipliers_;
   double prior_strength_ = 0.0;

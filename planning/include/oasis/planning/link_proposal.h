@@ -4,15 +4,17 @@
 // Candidates are the snapshot's keyframes closer than the camera footprint (in the survey
 // region's plane) and, when the problem sets min_link_age, at least that old when the robot gets
 // to the virtual pose (at the current keyframe's time plus the straight-line distance over the
-// problem's vehicle_speed: the earliest it can get there; with no speed, at the current time). Each is scored by the expected information gain of the registration times the
-// target's saliency,
+// problem's vehicle_speed: the earliest it can get there; with no speed, at the current time).
+// Each is scored by the expected information gain of the registration times the target's saliency,
 //     score = S_Lt · ½ log |I + J Σ Jᵀ|,      J = [J_t  J_v]  (whitened 5×12 registration Jacobian)
 // with Σ = blockdiag(Σ_t, Σ_c): the target's marginal and the current pose's marginal standing in
 // for the virtual pose's (our choice: the virtual pose's covariance depends on the path, which is
 // not known when an edge is made; the cross-covariance is left out). Each gets its success
 // probability P_L from the saliency GP's prediction at the virtual pose and the link model (the
 // censored expectation of METHOD §4). Those of at least `min_probability` are scored, and the best
-// `max_links` are the links the planner models. A robot's SLAM tries up to `max_links`
+// `max_links` are the links the planner models; with LinkOrder::kSaliency only the `max_links`
+// most salient targets are candidates, as a frontend ranking by texture would try. A robot's SLAM
+// tries up to `max_links`
 // registrations at a keyframe whatever their P_L, so the slots left are filled by faint attempts,
 // those below `min_probability`, the most salient targets first. They stay out of the links (they
 // would cost the evaluator's time and a target marginal each, for little information), but they
@@ -22,6 +24,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -30,6 +33,17 @@
 #include "oasis/planning/spatial_index.h"
 
 namespace oasis {
+
+// Which targets the robot's SLAM tries at a keyframe, so the planner expects the same ones.
+enum class LinkOrder {
+  // The best `max_links` by score among the targets of P_L ≥ `min_probability` (Kim & Eustice
+  // 2013; METHOD §4): a frontend that ranks by the same information gain.
+  kGainTimesSaliency,
+  // The `max_links` most salient targets, nearest first among equals, whatever their gain: a
+  // frontend that ranks by texture alone (the survey simulator's SlamSession::ProposeLinks).
+  // Those of P_L ≥ `min_probability` are modelled, the others are faint.
+  kSaliency,
+};
 
 struct ProposedLink {
   int target_index = 0;       // block index in the snapshot
@@ -43,7 +57,8 @@ class LinkProposer {
   // snapshot. Fails when the current pose's marginal cannot be recovered.
   static StatusOr<LinkProposer> Create(const PlanningProblem* problem,
                                        const CovarianceRecovery* covariance, int max_links,
-                                       double min_probability);
+                                       double min_probability,
+                                       LinkOrder order = LinkOrder::kGainTimesSaliency);
 
   // The modelled links of a virtual pose, highest score first (may be empty). `faint_probability`,
   // when given, receives Σ P_L of the faint attempts (0 if none).
@@ -52,13 +67,17 @@ class LinkProposer {
 
  private:
   LinkProposer(const PlanningProblem* problem, const CovarianceRecovery* covariance,
-               int max_links, double min_probability, Matrix6d current_marginal);
+               int max_links, double min_probability, LinkOrder order, Matrix6d current_marginal);
   StatusOr<Matrix6d> TargetMarginal(int target_index) const;
+  // ½ log|I + J Σ Jᵀ| of a registration from `target` to the virtual pose; empty when the two
+  // have no baseline (nothing a registration could measure).
+  StatusOr<std::optional<double>> InformationGain(int target, const Pose3& virtual_pose) const;
 
   const PlanningProblem* problem_;
   const CovarianceRecovery* covariance_;
   int max_links_;
   double min_probability_;
+  LinkOrder order_;
   Matrix6d current_marginal_;
   // Targets captured after this, plus the time to get to the virtual pose, are not proposed
   // (+inf: no limit).

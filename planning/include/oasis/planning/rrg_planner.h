@@ -65,6 +65,9 @@ struct RrgPlannerOptions {
   // expected information P_L·Λ of many hopeless registrations on featureless images would
   // otherwise add up to that of a real loop closure). [0, 1]. Default 0.1.
   double min_link_probability = 0.1;
+  // Which targets the robot's SLAM tries, so the planner expects those (LinkOrder). Default
+  // kGainTimesSaliency (METHOD §4).
+  LinkOrder link_order = LinkOrder::kGainTimesSaliency;
   UtilityCriterion utility = UtilityCriterion::kDeterminant;
   // How candidates are evaluated: kReduced (default) extends each candidate's reduced state by
   // its last edge, at a cost independent of the map size; kReference factorizes Λ_path per

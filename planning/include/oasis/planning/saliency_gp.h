@@ -44,6 +44,8 @@
 // Train must not run concurrently with other calls on the same object (copies are independent).
 #pragma once
 
+#include <algorithm>
+
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -220,6 +222,12 @@ class SaliencyGp {
   // log p(y | positions, hyper-parameters) of the training data (the prior mean taken as given,
   // even when it is the training mean). 0 before Train and for an empty training set.
   double LogMarginalLikelihood() const;
+
+  // The latent variance of a prediction relative to the prior, σ²/σ0 ∈ [0, 1] (0: known
+  // exactly, 1: nothing known there).
+  double RelativeVariance(const SaliencyPrediction& prediction) const {
+    return std::clamp(prediction.variance / options_.signal_variance, 0.0, 1.0);
+  }
 
   const SaliencyGpOptions& options() const { return options_; }
   const SurveyMetric& metric() const { return metric_; }

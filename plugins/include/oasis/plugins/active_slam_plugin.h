@@ -10,7 +10,7 @@
 // keyframe was taken, the attempt is also scored as a prediction: the P_L the planner would have
 // predicted there from the latest snapshot (the GP's prediction at that position, the link model
 // and calibration as they stood) against the outcome. Those pairs recalibrate P_L online
-// (LinkCalibration) and make the run's reliability diagram (link_reliability()). The prediction is
+// (LinkCalibration, in the context of the GP's relative variance there) and make the run's reliability diagram (link_reliability()). The prediction is
 // honest only while the latest snapshot does not yet hold the new keyframe's saliency: report an
 // attempt before dispatching a snapshot that contains its keyframe.
 //
@@ -18,6 +18,8 @@
 //   survey:  keyframe_spacing (Δd: the GP's along-track unit and the odometry step) [0.5]
 //   planner: alpha [0.9], threshold (U_upper) [0.01], d_upper [40], beta [20], max_edge [2],
 //            near_radius [3], spacing (Δd) [0.5], links (n_plink) [2], min_link_probability [0.1],
+//            link_order (which targets the robot's SLAM tries, LinkOrder: gain = information
+//            gain × saliency | saliency = the most salient) [gain],
 //            expected_uncertainty_samples (E[U] over registration outcomes; 0: the P_L-weighted
 //            U, docs/predictions.md) [64], horizon (metres of exploration after a path whose
 //            mean U the objective scores, docs/objective.md; 0: U at the path's end) [0],
