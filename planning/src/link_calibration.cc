@@ -105,7 +105,9 @@ int LinkCalibration::predictions() const {
 Status LinkCalibration::Record(double predicted, bool success, double relative_variance) {
   Map& map = maps_[ContextOf(relative_variance)];
   OASIS_RETURN_IF_ERROR(map.outcomes.Add(predicted, success));
-  OASIS_RETURN_IF_ERROR(map.fine.Add(predicted, success));
+  if (options_.form == LinkCalibrationOptions::Form::kLogitLinear) {
+    OASIS_RETURN_IF_ERROR(map.fine.Add(predicted, success));  // only that form's fit reads it
+  }
   Fit(&map);
   return Status::Ok();
 }

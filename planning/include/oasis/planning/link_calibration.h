@@ -141,7 +141,7 @@ class LinkCalibration {
  private:
   struct Map {
     ProbabilityBins outcomes;
-    ProbabilityBins fine;  // 100 bins: the logit-linear fit's data
+    ProbabilityBins fine;  // 100 bins: the logit-linear fit's data (kLogitLinear only)
     PriorLevel logit_linear;
     std::vector<double> knots;
     std::vector<double> values;
