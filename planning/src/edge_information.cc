@@ -203,7 +203,8 @@ Status CheckEdgeEnds(double length, double spacing) {
 
 StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3& head,
                                                  double spacing, const PlanningProblem& problem,
-                                                 const LinkProposer& proposer) {
+                                                 const LinkProposer& proposer,
+                                                 double tail_path_distance) {
   const double length = (head.translation - tail.translation).norm();
   OASIS_RETURN_IF_ERROR(CheckEdgeEnds(length, spacing));
   std::vector<Pose3> poses = InterpolatePoses(tail, head, spacing);
@@ -214,7 +215,9 @@ StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3&
   double faint_registrations = 0.0;
   for (size_t k = 0; k < poses.size(); ++k) {
     double faint = 0.0;
-    OASIS_ASSIGN_OR_RETURN(links[k], proposer.Propose(poses[k], &faint));
+    const double path_distance =
+        tail_path_distance + (poses[k].translation - tail.translation).norm();
+    OASIS_ASSIGN_OR_RETURN(links[k], proposer.Propose(poses[k], &faint, path_distance));
     for (ProposedLink& link : links[k]) link.probability *= keyframe_share;
     faint_registrations += keyframe_share * faint;
   }

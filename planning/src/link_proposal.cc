@@ -91,16 +91,18 @@ StatusOr<std::optional<double>> LinkProposer::InformationGain(int target,
 }
 
 StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_pose,
-                                                          double* faint_probability) const {
+                                                          double* faint_probability,
+                                                          double path_distance) const {
   const InformationSnapshot& snapshot = *problem_->snapshot;
   OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction predicted,
                          problem_->saliency->Predict(virtual_pose.translation));
   const double relative_variance = problem_->saliency->RelativeVariance(predicted);
-  // The earliest the robot can be at the virtual pose: it travels at least the straight line.
+  // When the robot is at the virtual pose: it travels its path, and at least the straight line.
+  const double straight_line = (virtual_pose.translation - current_position_).norm();
+  const double travelled =
+      std::isnan(path_distance) ? straight_line : std::max(path_distance, straight_line);
   const double travel_time =
-      problem_->vehicle_speed > 0.0
-          ? (virtual_pose.translation - current_position_).norm() / problem_->vehicle_speed
-          : 0.0;
+      problem_->vehicle_speed > 0.0 ? travelled / problem_->vehicle_speed : 0.0;
   const double latest_target_time = latest_target_time_ + travel_time;
   // Every target the robot could try from here, with its P_L.
   struct Target {

@@ -373,12 +373,42 @@ void RrgPlanner::UpdateBest(int index) {
   stats_.iterations_to_best = iteration_under_way_;
 }
 
-StatusOr<RrgPlanner::ExpectedScores> RrgPlanner::ExpectedUncertainty(int index) const {
+double RrgPlanner::SelectionPath::expected_registrations() const {
+  double sum = 0.0;
+  for (const EdgeInformation* edge : edges) sum += edge->expected_registrations();
+  return sum;
+}
+
+StatusOr<RrgPlanner::SelectionPath> RrgPlanner::PathForSelection(int index) const {
+  SelectionPath path;
+  const std::vector<int> edges = candidates_.EdgesOf(index);
+  const bool remake = options_.ages_along_path && options_.expected_uncertainty_samples > 0;
+  if (remake) {
+    path.remade.reserve(edges.size());  // `edges` points into it: no reallocation
+    double travelled = 0.0;  // from the current keyframe to the edge's tail, along this path
+    for (int e : edges) {
+      const RoadmapEdge& edge = roadmap_.edge(e);
+      OASIS_ASSIGN_OR_RETURN(EdgeInformation information,
+                             ComputeEdgeInformation(roadmap_.vertex(edge.from).pose,
+                                                    roadmap_.vertex(edge.to).pose,
+                                                    options_.pose_spacing, *problem_, *proposer_,
+                                                    travelled));
+      travelled += information.length;
+      path.remade.push_back(std::move(information));
+      path.edges.push_back(&path.remade.back());
+    }
+  } else {
+    for (int e : edges) path.edges.push_back(&roadmap_.edge(e).information);
+  }
+  return path;
+}
+
+StatusOr<RrgPlanner::ExpectedScores> RrgPlanner::ExpectedUncertainty(
+    int index, const SelectionPath& selection) const {
   if (options_.expected_uncertainty_samples == 0) {
     return ExpectedScores{candidates_[index].uncertainty, candidates_[index].score};
   }
-  std::vector<const EdgeInformation*> path;
-  for (int e : candidates_.EdgesOf(index)) path.push_back(&roadmap_.edge(e).information);
+  const std::vector<const EdgeInformation*>& path = selection.edges;
   ExpectedUncertaintyOptions expectation;
   expectation.max_samples = options_.expected_uncertainty_samples;
   expectation.seed = options_.seed;
@@ -395,21 +425,27 @@ StatusOr<PlanResult> RrgPlanner::MakeResult(PlannerStatus status) const {
   PlanResult result;
   result.status = status;
   const Candidate& explore = candidates_[explore_candidate_];
-  OASIS_ASSIGN_OR_RETURN(const ExpectedScores exploring, ExpectedUncertainty(explore_candidate_));
+  OASIS_ASSIGN_OR_RETURN(SelectionPath explore_path, PathForSelection(explore_candidate_));
+  OASIS_ASSIGN_OR_RETURN(const ExpectedScores exploring,
+                         ExpectedUncertainty(explore_candidate_, explore_path));
   result.explore_uncertainty = exploring.uncertainty;
   result.explore_cost = Cost(exploring.score, explore.revisit_distance);
   // Step 2: revisit only if it beats exploring, both scored by their expected U (or Ū_H).
   int selected = explore_candidate_;
   ExpectedScores selected_scores = exploring;
   double selected_cost = result.explore_cost;
+  SelectionPath selected_path = std::move(explore_path);
   if (best_candidate_ >= 0) {
-    OASIS_ASSIGN_OR_RETURN(const ExpectedScores revisiting, ExpectedUncertainty(best_candidate_));
+    OASIS_ASSIGN_OR_RETURN(SelectionPath revisit_path, PathForSelection(best_candidate_));
+    OASIS_ASSIGN_OR_RETURN(const ExpectedScores revisiting,
+                           ExpectedUncertainty(best_candidate_, revisit_path));
     const double revisit_cost =
         Cost(revisiting.score, candidates_[best_candidate_].revisit_distance);
     if (revisit_cost < result.explore_cost) {
       selected = best_candidate_;
       selected_scores = revisiting;
       selected_cost = revisit_cost;
+      selected_path = std::move(revisit_path);
       result.action = PlanAction::kRevisit;
     }
   }
@@ -431,8 +467,8 @@ StatusOr<PlanResult> RrgPlanner::MakeResult(PlannerStatus status) const {
       result.revisit_path.insert(result.revisit_path.end(), information.poses.begin(),
                                  information.poses.end());
     }
-    result.expected_registrations += information.expected_registrations();
   }
+  result.expected_registrations = selected_path.expected_registrations();
   if (best_candidate_ >= 0) {
     for (int e : candidates_.EdgesOf(best_candidate_)) {
       const RoadmapEdge& edge = roadmap_.edge(e);

@@ -117,9 +117,9 @@ LinkCalibration OfForm(LinkCalibrationOptions::Form form) {
   return *LinkCalibration::Create(options);
 }
 
-// Logit-linear: a map too flat is steepened from a few hundred outcomes (where a binned map with
-// w = 10 per bin at the identity would still sit near it), stays increasing, keeps c(0) = 0 and
-// c(1) = 1, and is the identity without outcomes.
+// Logit-linear: a map too flat is steepened from a few hundred outcomes (closer than a binned map,
+// whose bins each hold a few dozen of them beside w at the identity), stays increasing, keeps
+// c(0) = 0 and c(1) = 1, and is the identity without outcomes.
 TEST(LinkCalibrationTest, LogitLinearLearnsFromFewOutcomes) {
   LinkCalibration calibration = OfForm(LinkCalibrationOptions::Form::kLogitLinear);
   for (double p : {0.03, 0.4, 0.9}) EXPECT_NEAR(calibration.Calibrate(p), p, 1e-12);

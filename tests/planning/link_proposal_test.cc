@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 #include <utility>
 
 #include "testing/survey_fixture.h"
@@ -13,16 +14,22 @@ namespace oasis {
 namespace {
 
 // The targets proposed for `pose` (all of them: no count or probability limit).
-std::vector<int> ProposedTargets(const PlanningProblem& problem, const Pose3& pose) {
+std::vector<int> ProposedTargets(const PlanningProblem& problem, const Pose3& pose,
+                                 double path_distance = LinkProposer::kStraightLine) {
   auto covariance = CovarianceRecovery::Create(problem.snapshot);
   EXPECT_TRUE(covariance.ok());
   auto proposer = LinkProposer::Create(&problem, &*covariance, 1000, 0.0);
   EXPECT_TRUE(proposer.ok());
-  auto links = proposer->Propose(pose);
+  auto links = proposer->Propose(pose, nullptr, path_distance);
   EXPECT_TRUE(links.ok());
   std::vector<int> targets;
   for (const ProposedLink& link : *links) targets.push_back(link.target_index);
   return targets;
+}
+
+std::vector<int> Sorted(std::vector<int> values) {
+  std::sort(values.begin(), values.end());
+  return values;
 }
 
 TEST(LinkProposerTest, SkipsKeyframesYoungerThanTheMinimumAge) {
@@ -44,31 +51,54 @@ TEST(LinkProposerTest, SkipsKeyframesYoungerThanTheMinimumAge) {
   for (int target : targets) EXPECT_LE(snapshot.metadata(target).time, now - min_age) << "target " << target;
 }
 
+// A virtual pose over the last trackline's salient start, near keyframes of every age; keyframe i
+// was taken at time i.
+struct AgeCase {
+  std::unique_ptr<testing::SurveyFixture> fixture = testing::MakeSurveyFixture();
+  PlanningProblem problem = fixture->problem;
+  Pose3 pose{fixture->keyframes[28].translation + Eigen::Vector3d(0.2, -1.0, 0.0),
+             fixture->keyframes[28].rotation};
+  int current = *problem.snapshot->IndexOf(problem.current_node);
+  double now = problem.snapshot->metadata(current).time;
+  double distance = (pose.translation - problem.snapshot->position(current)).norm();  // straight
+  std::vector<int> all = Sorted(ProposedTargets(problem, pose));  // whatever their age
+
+  // The targets of `all` at least problem.min_link_age old `seconds` from now.
+  std::vector<int> OldEnoughAfter(double seconds) const {
+    std::vector<int> old;
+    for (int target : all) {
+      if (problem.snapshot->metadata(target).time <= now + seconds - problem.min_link_age + 1e-9) {
+        old.push_back(target);
+      }
+    }
+    return old;
+  }
+};
+
 // A keyframe too young now may be old enough when the robot gets to the virtual pose: at the
 // earliest, after the straight line to it at the vehicle's speed.
 TEST(LinkProposerTest, AgesAreTakenWhenTheRobotCanFirstGetThere) {
-  auto fixture = testing::MakeSurveyFixture();
-  PlanningProblem problem = fixture->problem;
-  const InformationSnapshot& snapshot = *problem.snapshot;
-  const int current = *snapshot.IndexOf(problem.current_node);
-  const double now = snapshot.metadata(current).time;
-  const Pose3 pose(fixture->keyframes[28].translation + Eigen::Vector3d(0.2, -1.0, 0.0),
-                   fixture->keyframes[28].rotation);
-  const double distance = (pose.translation - snapshot.position(current)).norm();
-  const std::vector<int> all = ProposedTargets(problem, pose);
-  problem.min_link_age = 10.0;
-  const std::vector<int> now_old = ProposedTargets(problem, pose);
-  problem.vehicle_speed = distance / 6.0;  // there 6 s from now at the earliest
-  const std::vector<int> then_old = ProposedTargets(problem, pose);
-  std::vector<int> expected;
-  for (int target : all) {
-    if (snapshot.metadata(target).time <= now + 6.0 - problem.min_link_age + 1e-9) expected.push_back(target);
-  }
-  std::sort(expected.begin(), expected.end());
-  std::vector<int> got = then_old;
-  std::sort(got.begin(), got.end());
-  EXPECT_EQ(got, expected);
+  AgeCase at;
+  at.problem.min_link_age = 10.0;
+  const std::vector<int> now_old = ProposedTargets(at.problem, at.pose);
+  at.problem.vehicle_speed = at.distance / 6.0;  // there 6 s from now at the earliest
+  const std::vector<int> then_old = Sorted(ProposedTargets(at.problem, at.pose));
+  EXPECT_EQ(then_old, at.OldEnoughAfter(6.0));
   EXPECT_GT(then_old.size(), now_old.size()) << "the check proves nothing: no target ages in 6 s";
+}
+
+// On a path the caller knows, the robot gets there after the path's distance: a revisit that loops
+// back finds keyframes old enough that the straight line would call too young. A distance below
+// the straight line is no path: the straight line is taken.
+TEST(LinkProposerTest, AgesAreTakenAfterThePathTravelledWhenItIsKnown) {
+  AgeCase at;
+  at.problem.min_link_age = 10.0;
+  at.problem.vehicle_speed = at.distance / 2.0;  // the straight line takes 2 s
+  const std::vector<int> straight = Sorted(ProposedTargets(at.problem, at.pose));
+  const std::vector<int> looped = Sorted(ProposedTargets(at.problem, at.pose, 3.0 * at.distance));
+  EXPECT_EQ(looped, at.OldEnoughAfter(6.0));  // 6 s of path
+  EXPECT_GT(looped.size(), straight.size()) << "the check proves nothing: no target ages in 4 s";
+  EXPECT_EQ(Sorted(ProposedTargets(at.problem, at.pose, 0.5 * at.distance)), straight);
 }
 
 // The links of at least min_probability are modelled, the best max_links by score; the slots left

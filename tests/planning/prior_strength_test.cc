@@ -96,6 +96,7 @@ TEST(PriorStrengthTest, TheLinkModelGivesWayToAttemptsThatContradictItsPrior) {
 TEST(PriorStrengthTest, TheCalibrationFitsItsStrengthOnlyWhenAsked) {
   LinkCalibrationOptions options;
   options.form = LinkCalibrationOptions::Form::kBinned;  // the form with a prior strength
+  options.prior_strength = 10.0;
   StatusOr<LinkCalibration> fixed_or = LinkCalibration::Create(options);
   ASSERT_TRUE(fixed_or.ok());
   LinkCalibration& fixed = *fixed_or;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <vector>
 
+#include "oasis/planning/edge_information.h"
+#include "oasis/planning/link_proposal.h"
 #include "testing/survey_fixture.h"
 
 namespace oasis {
@@ -386,6 +388,48 @@ TEST(RrgPlannerTest, ExploresWhenNothingIsSalient) {
   EXPECT_EQ(result->action, PlanAction::kExplore);
   EXPECT_TRUE(result->revisit_path.empty());
   EXPECT_EQ(result->revisit_distance, 0.0);
+}
+
+// Step 2 scores the paths it compares with each target's age taken after the distance travelled
+// along that path: the expected registrations of an exploring plan are those of its look-ahead
+// edges re-made with the distance before each, not the roadmap's straight-line edges.
+TEST(RrgPlannerTest, TheSelectedPathTakesAgesAfterTheDistanceAlongIt) {
+  auto fixture = MakeSurveyFixture();  // keyframe i taken at time i
+  PlanningProblem problem = fixture->problem;
+  problem.min_link_age = 8.0;
+  problem.vehicle_speed = 1.0;  // the look-ahead turns: its distance outruns the straight line
+  RrgPlannerOptions options = SmallEventOptions();
+  options.alpha = 0.0;  // only distance counts: the plan explores
+  const auto expected_on_chain = [&](bool along_path) {
+    auto covariance = CovarianceRecovery::Create(problem.snapshot);
+    EXPECT_TRUE(covariance.ok());
+    auto proposer = LinkProposer::Create(&problem, &*covariance, options.max_links_per_pose,
+                                         options.min_link_probability, options.link_order);
+    EXPECT_TRUE(proposer.ok());
+    const InformationSnapshot& snapshot = *problem.snapshot;
+    Pose3 tail = snapshot.mean(*snapshot.IndexOf(problem.current_node));
+    double travelled = 0.0, sum = 0.0;
+    for (const Pose3& head : problem.lookahead) {
+      auto edge = ComputeEdgeInformation(tail, head, options.pose_spacing, problem, *proposer,
+                                         along_path ? travelled : LinkProposer::kStraightLine);
+      EXPECT_TRUE(edge.ok());
+      sum += edge->expected_registrations();
+      travelled += edge->length;
+      tail = head;
+    }
+    return sum;
+  };
+  const double along = expected_on_chain(true), straight = expected_on_chain(false);
+  ASSERT_GT(std::abs(along - straight), 0.1) << "the check proves nothing: no target ages on a turn";
+  auto plan = Plan(options, problem, 10);
+  ASSERT_TRUE(plan.ok()) << plan.status().ToString();
+  ASSERT_EQ(plan->action, PlanAction::kExplore);
+  EXPECT_NEAR(plan->expected_registrations, along, 1e-12);
+  options.ages_along_path = false;
+  auto roadmap_ages = Plan(options, problem, 10);
+  ASSERT_TRUE(roadmap_ages.ok());
+  EXPECT_NEAR(roadmap_ages->expected_registrations, straight, 1e-12);
+  EXPECT_EQ(roadmap_ages->action, PlanAction::kExplore);
 }
 
 }  // namespace

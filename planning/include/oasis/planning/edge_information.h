@@ -91,10 +91,13 @@ struct EdgeInformation {
 };
 
 // The edge from `tail` to `head`. InvalidArgument when they coincide or spacing ≤ 0; errors of
-// the link proposer or the factors are passed on.
-StatusOr<EdgeInformation> ComputeEdgeInformation(const Pose3& tail, const Pose3& head,
-                                                 double spacing, const PlanningProblem& problem,
-                                                 const LinkProposer& proposer);
+// the link proposer or the factors are passed on. `tail_path_distance`: metres the robot has
+// travelled from the current keyframe when it leaves the tail, on a path known to the caller, so
+// that the targets' ages are taken when it gets to each pose (LinkProposer::Propose); NaN (the
+// default, a roadmap edge shared by every path through it) takes each pose's straight line.
+StatusOr<EdgeInformation> ComputeEdgeInformation(
+    const Pose3& tail, const Pose3& head, double spacing, const PlanningProblem& problem,
+    const LinkProposer& proposer, double tail_path_distance = LinkProposer::kStraightLine);
 
 // The edge from `tail` to `head` with no registrations: odometry, depth and attitude only, as over
 // ground the map has not seen. InvalidArgument as ComputeEdgeInformation.

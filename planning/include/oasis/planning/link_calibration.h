@@ -78,9 +78,12 @@ class ProbabilityBins {
 struct LinkCalibrationOptions {
   // Bins over the predicted probability. Default 10, range [1, 1000].
   int bins = 10;
-  // w, pseudo-attempts per bin at the identity. Default 10, range (0, 1e9]: the map moves halfway
-  // to a bin's observed frequency after w outcomes in it.
-  double prior_strength = 10.0;
+  // w, pseudo-attempts per bin at the identity. Default 3, range (0, 1e9]: the map moves halfway
+  // to a bin's observed frequency after w outcomes in it. (Was 10: a run's mid-range bins hold
+  // 10–20 attempts, so 10 held the map near the identity for most of a run; 3 halved the count of
+  // reliability bins more than 2 standard errors off, on five scenarios and seeds 1–3 and 6–10;
+  // docs/predictions.md §2d.)
+  double prior_strength = 3.0;
   // Choose w from the outcomes instead, at every refit: the candidate of
   // DefaultPriorStrengthCandidates() with the largest beta-binomial evidence of the outcomes
   // under the identity (each bin's prior mean its mean prediction; prior_strength.h),
@@ -90,9 +93,8 @@ struct LinkCalibrationOptions {
   bool fit_prior_strength = false;
   // The map's form.
   //  kBinned (default): the binned monotone regression above, w pseudo-attempts per bin at the
-  //   identity. Bins of a run's mid-range hold 10–20 attempts, so w = 10 holds it near the
-  //   identity for much of a run: slow to learn, and so slow to be misled by a regime that ends
-  //   (basin-band's salient first trackline).
+  //   identity: each bin learns its own level, so a regime that ends (basin-band's salient first
+  //   trackline) misleads only the bins it filled.
   //  kLogitLinear: c(p) = σ(a + b logit p), (a, b) the penalized likelihood fit of the context's
   //   outcomes (prior_level.h; penalty λ/2 (a² + (b − 1)²) at the identity, λ = logit_penalty).
   //   Two numbers per context, so a run's few hundred attempts move it, and it corrects a map

@@ -3,8 +3,10 @@
 //
 // Candidates are the snapshot's keyframes closer than the camera footprint (in the survey
 // region's plane) and, when the problem sets min_link_age, at least that old when the robot gets
-// to the virtual pose (at the current keyframe's time plus the straight-line distance over the
-// problem's vehicle_speed: the earliest it can get there; with no speed, at the current time).
+// to the virtual pose: at the current keyframe's time plus the distance travelled over the
+// problem's vehicle_speed (with no speed, at the current time). The distance is the path's when
+// the caller knows the path (a candidate's edges, re-made for the selection: RrgPlanner), else the
+// straight line, the least any path travels (a roadmap edge, made once for every path through it).
 // Each is scored by the expected information gain of the registration times the target's saliency,
 //     score = S_Lt · ½ log |I + J Σ Jᵀ|,      J = [J_t  J_v]  (whitened 5×12 registration Jacobian)
 // with Σ = blockdiag(Σ_t, Σ_c): the target's marginal and the current pose's marginal standing in
@@ -23,6 +25,7 @@
 // Marginals are recovered once per target and cached: not thread-safe.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <unordered_map>
@@ -61,9 +64,15 @@ class LinkProposer {
                                        LinkOrder order = LinkOrder::kGainTimesSaliency);
 
   // The modelled links of a virtual pose, highest score first (may be empty). `faint_probability`,
-  // when given, receives Σ P_L of the faint attempts (0 if none).
+  // when given, receives Σ P_L of the faint attempts (0 if none). `path_distance`: metres the
+  // robot travels from the current keyframe to the virtual pose along its path, when known; NaN
+  // (the default) takes the straight line. A distance below the straight line is taken as it.
   StatusOr<std::vector<ProposedLink>> Propose(const Pose3& virtual_pose,
-                                              double* faint_probability = nullptr) const;
+                                              double* faint_probability = nullptr,
+                                              double path_distance = kStraightLine) const;
+
+  // The path_distance that stands for "not known: the straight line".
+  static constexpr double kStraightLine = std::numeric_limits<double>::quiet_NaN();
 
  private:
   LinkProposer(const PlanningProblem* problem, const CovarianceRecovery* covariance,

@@ -11,7 +11,8 @@
 // pose, take the lowest cost (preferring U ≤ U_upper); revisit only if that beats continuing to
 // explore along the look-ahead chain. The search scores U of the P_L-weighted information; step 2
 // and the predicted U use the expected U over the registrations' outcomes of the two paths it
-// compares (expected_uncertainty_samples; docs/predictions.md §3).
+// compares (expected_uncertainty_samples; docs/predictions.md §3), on their edges re-made with the
+// targets' ages along each path (ages_along_path; §2d).
 //
 // Contract (OMPL's): Setup(problem), then Solve(termination) — anytime; a time budget that runs
 // out gives the best plan so far with status kTimeout. The time budget and the stop flag are
@@ -81,6 +82,13 @@ struct RrgPlannerOptions {
   // registrations' outcomes. 0: E[U] is not computed and the weighted U is used throughout (the
   // paper's method). Default 64 (our choice), range [0, 1e6].
   int expected_uncertainty_samples = 64;
+  // With expected_uncertainty_samples > 0, the two paths step 2 compares have their edges re-made
+  // with each target's age taken where the robot is on that path (the distance travelled along it;
+  // LinkProposer::Propose), and the selected path's expected registrations are counted on them.
+  // A roadmap edge is shared by every path through it, so the search itself takes the straight
+  // line, the least distance any path travels: a target too young for the straight line may be
+  // old enough for a revisit that loops back (docs/predictions.md §2d). Default true.
+  bool ages_along_path = true;
   // Pruning rules (METHOD §6); a candidate that only travelled the look-ahead chain is never pruned.
   bool prune_dominated = true;   // drop P' if another candidate at its vertex has U ≤ and d ≤
   bool prune_by_cost_bound = true;  // drop P' if (1 − α) d/d_upper alone exceeds exploring's cost
@@ -167,12 +175,20 @@ class RrgPlanner {
   bool AdmitAtVertex(int candidate);
   double Cost(double uncertainty, double revisit_distance) const;
   void UpdateBest(int candidate);
+  // A candidate's path as step 2 scores it: the roadmap's edges, or, with ages_along_path, the
+  // same edges re-made for this path (`remade` owns them; `edges` points into it or the roadmap).
+  struct SelectionPath {
+    std::vector<EdgeInformation> remade;
+    std::vector<const EdgeInformation*> edges;
+    double expected_registrations() const;
+  };
+  StatusOr<SelectionPath> PathForSelection(int candidate) const;
   // E[U] of a candidate's path (its weighted U when expected_uncertainty_samples is 0).
   struct ExpectedScores {
     double uncertainty;  // E[U] at the end of the path
     double score;        // what the cost scores: E[Ū_H] with a horizon, else E[U]
   };
-  StatusOr<ExpectedScores> ExpectedUncertainty(int candidate) const;
+  StatusOr<ExpectedScores> ExpectedUncertainty(int candidate, const SelectionPath& path) const;
   StatusOr<PlanResult> MakeResult(PlannerStatus status) const;
   double ElapsedSeconds() const;
   // The running Solve's time budget is spent or its stop flag raised (never during Initialize).
