@@ -390,36 +390,48 @@ TEST(RrgPlannerTest, ExploresWhenNothingIsSalient) {
   EXPECT_EQ(result->revisit_distance, 0.0);
 }
 
+// Σ expected registrations of the path through `vertices` (the current keyframe first), its edges
+// made as the planner makes them: with each target's age after the distance along the path, or
+// with the straight line.
+double ExpectedOnPath(const PlanningProblem& problem, const RrgPlannerOptions& options,
+                      const std::vector<Pose3>& vertices, bool along_path) {
+  auto covariance = CovarianceRecovery::Create(problem.snapshot);
+  EXPECT_TRUE(covariance.ok());
+  auto proposer = LinkProposer::Create(&problem, &*covariance, options.max_links_per_pose,
+                                       options.min_link_probability, options.link_order);
+  EXPECT_TRUE(proposer.ok());
+  double travelled = 0.0, sum = 0.0;
+  for (size_t k = 1; k < vertices.size(); ++k) {
+    auto edge = ComputeEdgeInformation(vertices[k - 1], vertices[k], options.pose_spacing, problem,
+                                       *proposer, along_path ? travelled : LinkProposer::kStraightLine);
+    EXPECT_TRUE(edge.ok());
+    if (!edge.ok()) return std::nan("");
+    sum += edge->expected_registrations();
+    travelled += edge->length;
+  }
+  return sum;
+}
+
+// The fixture's problem with ages that the look-ahead's turn changes (keyframe i taken at time i).
+PlanningProblem AgingProblem(const testing::SurveyFixture& fixture) {
+  PlanningProblem problem = fixture.problem;
+  problem.min_link_age = 8.0;
+  problem.vehicle_speed = 1.0;  // the look-ahead turns: its distance outruns the straight line
+  return problem;
+}
+
 // Step 2 scores the paths it compares with each target's age taken after the distance travelled
 // along that path: the expected registrations of an exploring plan are those of its look-ahead
 // edges re-made with the distance before each, not the roadmap's straight-line edges.
 TEST(RrgPlannerTest, TheSelectedPathTakesAgesAfterTheDistanceAlongIt) {
-  auto fixture = MakeSurveyFixture();  // keyframe i taken at time i
-  PlanningProblem problem = fixture->problem;
-  problem.min_link_age = 8.0;
-  problem.vehicle_speed = 1.0;  // the look-ahead turns: its distance outruns the straight line
+  auto fixture = MakeSurveyFixture();
+  const PlanningProblem problem = AgingProblem(*fixture);
   RrgPlannerOptions options = SmallEventOptions();
   options.alpha = 0.0;  // only distance counts: the plan explores
-  const auto expected_on_chain = [&](bool along_path) {
-    auto covariance = CovarianceRecovery::Create(problem.snapshot);
-    EXPECT_TRUE(covariance.ok());
-    auto proposer = LinkProposer::Create(&problem, &*covariance, options.max_links_per_pose,
-                                         options.min_link_probability, options.link_order);
-    EXPECT_TRUE(proposer.ok());
-    const InformationSnapshot& snapshot = *problem.snapshot;
-    Pose3 tail = snapshot.mean(*snapshot.IndexOf(problem.current_node));
-    double travelled = 0.0, sum = 0.0;
-    for (const Pose3& head : problem.lookahead) {
-      auto edge = ComputeEdgeInformation(tail, head, options.pose_spacing, problem, *proposer,
-                                         along_path ? travelled : LinkProposer::kStraightLine);
-      EXPECT_TRUE(edge.ok());
-      sum += edge->expected_registrations();
-      travelled += edge->length;
-      tail = head;
-    }
-    return sum;
-  };
-  const double along = expected_on_chain(true), straight = expected_on_chain(false);
+  std::vector<Pose3> chain = {problem.snapshot->mean(*problem.snapshot->IndexOf(problem.current_node))};
+  chain.insert(chain.end(), problem.lookahead.begin(), problem.lookahead.end());
+  const double along = ExpectedOnPath(problem, options, chain, true);
+  const double straight = ExpectedOnPath(problem, options, chain, false);
   ASSERT_GT(std::abs(along - straight), 0.1) << "the check proves nothing: no target ages on a turn";
   auto plan = Plan(options, problem, 10);
   ASSERT_TRUE(plan.ok()) << plan.status().ToString();
@@ -430,6 +442,38 @@ TEST(RrgPlannerTest, TheSelectedPathTakesAgesAfterTheDistanceAlongIt) {
   ASSERT_TRUE(roadmap_ages.ok());
   EXPECT_NEAR(roadmap_ages->expected_registrations, straight, 1e-12);
   EXPECT_EQ(roadmap_ages->action, PlanAction::kExplore);
+}
+
+// The same for a revisit, the case the ages are for: its path out and back to the look-ahead,
+// rebuilt from the plan's waypoints (sampled vertices carry the current keyframe's rotation; the
+// last waypoint is where the revisit rejoins the look-ahead chain, which starts at the current
+// keyframe).
+TEST(RrgPlannerTest, ARevisitTakesAgesAfterTheDistanceAlongIt) {
+  auto fixture = MakeSurveyFixture();
+  const PlanningProblem problem = AgingProblem(*fixture);
+  const RrgPlannerOptions options = NearThresholdOptions(problem);
+  auto plan = Plan(options, problem, 30);
+  ASSERT_TRUE(plan.ok()) << plan.status().ToString();
+  ASSERT_EQ(plan->action, PlanAction::kRevisit);
+  const Pose3 current = problem.snapshot->mean(*problem.snapshot->IndexOf(problem.current_node));
+  std::vector<Pose3> vertices = {current};
+  for (const Eigen::Vector3d& waypoint : plan->best_revisit_waypoints) {
+    vertices.emplace_back(waypoint, current.rotation);
+  }
+  std::vector<Pose3> chain = {current};  // the look-ahead chain's vertices, from the root
+  chain.insert(chain.end(), problem.lookahead.begin(), problem.lookahead.end());
+  size_t rejoin = chain.size();
+  for (size_t k = 0; k < chain.size(); ++k) {
+    if ((chain[k].translation - vertices.back().translation).norm() < 1e-12) rejoin = k;
+  }
+  ASSERT_LT(rejoin, chain.size()) << "the revisit does not end on the look-ahead chain";
+  vertices.back() = chain[rejoin];
+  vertices.insert(vertices.end(), chain.begin() + rejoin + 1, chain.end());
+  const double along = ExpectedOnPath(problem, options, vertices, true);
+  const double straight = ExpectedOnPath(problem, options, vertices, false);
+  SCOPED_TRACE(::testing::Message() << "along the path " << along << ", straight line " << straight);
+  ASSERT_GT(std::abs(along - straight), 0.1) << "the check proves nothing: no target ages on the way";
+  EXPECT_NEAR(plan->expected_registrations, along, 1e-12);
 }
 
 }  // namespace

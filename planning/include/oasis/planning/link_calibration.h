@@ -80,8 +80,8 @@ struct LinkCalibrationOptions {
   int bins = 10;
   // w, pseudo-attempts per bin at the identity. Default 3, range (0, 1e9]: the map moves halfway
   // to a bin's observed frequency after w outcomes in it. (Was 10: a run's mid-range bins hold
-  // 10–20 attempts, so 10 held the map near the identity for most of a run; 3 halved the count of
-  // reliability bins more than 2 standard errors off, on five scenarios and seeds 1–3 and 6–10;
+  // 10–20 attempts, so 10 held the map near the identity for most of a run; 3 cut the reliability
+  // bins more than 2 standard errors off from 31 to 22, on five scenarios and seeds 1–3 and 6–10;
   // docs/predictions.md §2d.)
   double prior_strength = 3.0;
   // Choose w from the outcomes instead, at every refit: the candidate of
