@@ -7,6 +7,7 @@
 
 #include "isotonic_fit.h"
 #include "oasis/planning/prior_strength.h"
+#include "oasis/planning/saliency_gp.h"
 
 namespace oasis {
 namespace {
@@ -92,8 +93,7 @@ StatusOr<LinkCalibration> LinkCalibration::Create(const LinkCalibrationOptions& 
 }
 
 int LinkCalibration::ContextOf(double relative_variance) const {
-  const double r = std::isnan(relative_variance) ? 1.0 : std::clamp(relative_variance, 0.0, 1.0);
-  return std::min(static_cast<int>(r * options_.contexts), options_.contexts - 1);
+  return RelativeVarianceClass(relative_variance, options_.contexts);
 }
 
 int LinkCalibration::predictions() const {
@@ -132,21 +132,16 @@ void LinkCalibration::Fit(Map* map) const {
     map->prior_strength =
         MostLikelyPriorStrength(outcomes, DefaultPriorStrengthCandidates(), options_.prior_strength);
   }
-  const double w = map->prior_strength;
-  std::vector<double>& knots = map->knots;
-  std::vector<double>& values = map->values;
-  knots.resize(count);
-  values.resize(count);
-  std::vector<double> weights(count);
+  std::vector<int> counts(count);
+  std::vector<double> predicted_sums(count), success_sums(count), weights;
   for (int k = 0; k < count; ++k) {
-    const ProbabilityBins::Bin& bin = bins[k];
-    const double centre = 0.5 * (bin.low + bin.high);
-    weights[k] = bin.predictions + w;
-    knots[k] = (bin.predicted_sum + w * centre) / weights[k];
-    values[k] = (bin.successes + w * centre) / weights[k];
+    counts[k] = bins[k].predictions;
+    predicted_sums[k] = bins[k].predicted_sum;
+    success_sums[k] = bins[k].successes;
   }
-  std::vector<planning_internal::PooledBlock> blocks;
-  planning_internal::FitNondecreasing(values.data(), weights.data(), count, 1, &blocks);
+  planning_internal::FitBinnedMonotoneMap(count, counts.data(), predicted_sums.data(),
+                                          success_sums.data(), map->prior_strength, &map->knots,
+                                          &map->values, &weights);
 }
 
 double LinkCalibration::Calibrate(double predicted, double relative_variance) const {

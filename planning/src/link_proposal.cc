@@ -11,6 +11,7 @@
 #include "oasis/factors/factor_information.h"
 #include "oasis/planning/link_calibration.h"
 #include "oasis/planning/link_model.h"
+#include "oasis/planning/saliency_calibration.h"
 #include "oasis/planning/saliency_gp.h"
 
 namespace oasis {
@@ -94,9 +95,12 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
                                                           double* faint_probability,
                                                           double path_distance) const {
   const InformationSnapshot& snapshot = *problem_->snapshot;
-  OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction predicted,
+  OASIS_ASSIGN_OR_RETURN(SaliencyPrediction predicted,
                          problem_->saliency->Predict(virtual_pose.translation));
   const double relative_variance = problem_->saliency->RelativeVariance(predicted);
+  if (problem_->saliency_calibration != nullptr) {
+    predicted = problem_->saliency_calibration->Calibrate(predicted, relative_variance);
+  }
   // When the robot is at the virtual pose: it travels its path, and at least the straight line.
   const double straight_line = (virtual_pose.translation - current_position_).norm();
   const double travelled =

@@ -1,4 +1,5 @@
 // SaliencyGpOptions, the survey metric, the kernel, and the checks of training data.
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -117,6 +118,11 @@ Eigen::Vector3d SurveyMetric::ToScaled(const Eigen::Vector3d& position) const {
 
 double SurveyMetric::Distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
   return (scaled_from_world_ * (a - b)).norm();
+}
+
+int RelativeVarianceClass(double relative_variance, int classes) {
+  const double r = std::isnan(relative_variance) ? 1.0 : std::clamp(relative_variance, 0.0, 1.0);
+  return std::min(static_cast<int>(r * classes), classes - 1);
 }
 
 double MelkumyanRamosCovariance(double distance, double length_scale, double signal_variance) {

@@ -105,6 +105,8 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   OASIS_ASSIGN_OR_RETURN(settings.fit_gp, config.GetBool("fit_gp", settings.fit_gp));
   OASIS_ASSIGN_OR_RETURN(settings.warm_start, config.GetBool("warm_start", settings.warm_start));
   OASIS_ASSIGN_OR_RETURN(settings.fit_gp_every, config.GetInt("fit_gp_every", settings.fit_gp_every));
+  OASIS_ASSIGN_OR_RETURN(settings.calibrate_saliency,
+                         config.GetBool("calibrate_saliency", settings.calibrate_saliency));
   if (settings.fit_gp_every < 1) {
     return InvalidArgumentError("config key 'fit_gp_every' must be >= 1, got " +
                                 std::to_string(settings.fit_gp_every));
@@ -158,6 +160,7 @@ Status ActiveSlamPlugin::Initialize(const PluginConfig& config) {
   snapshots_seen_ = 0;
   link_model_ = std::make_shared<LinkModel>();
   link_calibration_ = std::make_shared<LinkCalibration>();
+  saliency_calibration_ = std::make_shared<SaliencyCalibration>();
   link_reliability_ = ProbabilityBins();
   previous_best_revisit_.clear();
   return Status::Ok();
@@ -175,6 +178,7 @@ Status ActiveSlamPlugin::OnSnapshot(std::shared_ptr<const InformationSnapshot> s
     positions.push_back(snapshot->position(i));
     saliency.push_back(s);
   }
+  OASIS_RETURN_IF_ERROR(ScoreSaliencyPredictions(*snapshot));
   // Hyperparameters are refitted on every fit_gp_every-th snapshot (from the configured start)
   // and kept in between; the GP is retrained on every snapshot.
   // A failed fit keeps the hyperparameters it had (and says so): the GP still trains.
@@ -196,6 +200,36 @@ Status ActiveSlamPlugin::OnSnapshot(std::shared_ptr<const InformationSnapshot> s
   return Status::Ok();
 }
 
+Status ActiveSlamPlugin::ScoreSaliencyPredictions(const InformationSnapshot& snapshot) {
+  if (saliency_ == nullptr || snapshot_ == nullptr) return Status::Ok();
+  for (int i = 0; i < snapshot.num_nodes(); ++i) {
+    const double measured = snapshot.metadata(i).local_saliency;
+    if (std::isnan(measured) || snapshot_->IndexOf(snapshot.node_id(i)).ok()) continue;
+    OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction predicted,
+                           saliency_->Predict(snapshot.position(i)));
+    const Status recorded = saliency_calibration_->Record(
+        predicted, saliency_->RelativeVariance(predicted), measured);
+    if (!recorded.ok()) {
+      return recorded.WithContext("snapshot " + std::to_string(snapshot.revision()) + ", node " +
+                                  std::to_string(snapshot.node_id(i)));
+    }
+  }
+  return Status::Ok();
+}
+
+StatusOr<SaliencyPrediction> ActiveSlamPlugin::PredictSaliency(const Eigen::Vector3d& position,
+                                                               double* relative_variance) const {
+  if (saliency_ == nullptr) {
+    return FailedPreconditionError("PredictSaliency before the first snapshot");
+  }
+  OASIS_ASSIGN_OR_RETURN(SaliencyPrediction predicted, saliency_->Predict(position));
+  *relative_variance = saliency_->RelativeVariance(predicted);
+  if (settings_.calibrate_saliency) {
+    predicted = saliency_calibration_->Calibrate(predicted, *relative_variance);
+  }
+  return predicted;
+}
+
 Status ActiveSlamPlugin::RecordRegistrationAttempt(double target_saliency,
                                                    double virtual_saliency, bool success) {
   RegistrationAttempt attempt;
@@ -211,10 +245,10 @@ Status ActiveSlamPlugin::RecordRegistrationAttempt(const RegistrationAttempt& at
   double relative_variance = std::nan("");
   // (A saliency out of range is refused by RecordAttempt below, before anything is recorded.)
   if (saliency_ != nullptr && attempt.position.allFinite()) {
-    OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction at, saliency_->Predict(attempt.position));
+    OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction at,
+                           PredictSaliency(attempt.position, &relative_variance));
     OASIS_ASSIGN_OR_RETURN(predicted, link_model_->LinkProbability(attempt.target_saliency,
                                                                    at.mean, at.variance));
-    relative_variance = saliency_->RelativeVariance(at);
   }
   OASIS_RETURN_IF_ERROR(
       link_model_->RecordAttempt(attempt.target_saliency, attempt.virtual_saliency, attempt.success));
@@ -273,6 +307,7 @@ StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(NodeId current_node,
   problem.saliency = saliency_;
   problem.link_model = link_model_;
   problem.link_calibration = link_calibration_;
+  if (settings_.calibrate_saliency) problem.saliency_calibration = saliency_calibration_;
   problem.T_v_c = settings_.T_v_c;
   problem.footprint_radius = settings_.footprint;
   problem.min_link_age = settings_.min_link_age;

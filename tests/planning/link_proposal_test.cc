@@ -8,6 +8,7 @@
 #include <memory>
 #include <utility>
 
+#include "oasis/planning/saliency_calibration.h"
 #include "testing/survey_fixture.h"
 
 namespace oasis {
@@ -212,6 +213,44 @@ TEST(LinkProposerTest, BySaliencyTheMostSalientTargetsAreTheAttempts) {
   }
   EXPECT_GT(poses_with_faint_attempts, 0) << "the check proves nothing";
   EXPECT_GT(poses_where_the_orders_differ, 0) << "the two orders agree everywhere: nothing is shown";
+}
+
+// With a SaliencyCalibration in the problem, P_L is taken over the recalibrated prediction of the
+// virtual image's saliency, not the GP's own.
+TEST(LinkProposerTest, ProbabilitiesAreTakenOverTheRecalibratedSaliency) {
+  AgeCase age_case;
+  PlanningProblem& problem = age_case.problem;
+  const SaliencyGp& gp = *problem.saliency;
+  const SaliencyPrediction raw = *gp.Predict(age_case.pose.translation);
+  const double relative_variance = gp.RelativeVariance(raw);
+  // Images that measured 0.3 less than the GP predicted (over salient ground), with spread, in this
+  // pose's context.
+  auto calibration = std::make_shared<SaliencyCalibration>();
+  for (int k = 0; k < 200; ++k) {
+    const double mean = raw.mean + 0.01 * (k % 5 - 2);
+    ASSERT_TRUE(calibration->Record({mean, raw.variance}, relative_variance,
+                                    std::clamp(mean - 0.3 + 0.05 * (k % 3 - 1), 0.0, 1.0)).ok());
+  }
+  const SaliencyPrediction calibrated = calibration->Calibrate(raw, relative_variance);
+  ASSERT_LT(calibrated.mean, raw.mean - 0.2) << "the check below would prove little";
+  problem.saliency_calibration = calibration;
+
+  auto covariance = CovarianceRecovery::Create(problem.snapshot);
+  ASSERT_TRUE(covariance.ok());
+  auto proposer = LinkProposer::Create(&problem, &*covariance, 1000, 0.0);
+  ASSERT_TRUE(proposer.ok());
+  auto links = proposer->Propose(age_case.pose);
+  ASSERT_TRUE(links.ok());
+  ASSERT_FALSE(links->empty());
+  int lowered = 0;
+  for (const ProposedLink& link : *links) {
+    const double target = problem.snapshot->metadata(link.target_index).local_saliency;
+    const double expected =
+        *problem.link_model->LinkProbability(target, calibrated.mean, calibrated.variance);
+    EXPECT_NEAR(link.probability, expected, 1e-15) << "target " << link.target_index;
+    lowered += expected < *problem.link_model->LinkProbability(target, raw.mean, raw.variance);
+  }
+  EXPECT_GT(lowered, 0);
 }
 
 TEST(LinkProposerTest, NegativeMinimumAgeIsRefused) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "oasis/plugins/plugin_host.h"
 #include "oasis/plugins/plugin_loader.h"
 #include "oasis/plugins/plugin_registry.h"
@@ -103,6 +105,59 @@ TEST(ActiveSlamPluginTest, ScoresEachAttemptAsAPredictionBeforeLearningIt) {
       << refused.message();
   EXPECT_EQ(plugin.link_reliability().predictions(), 31);
   EXPECT_EQ(plugin.link_model().num_attempts(), 32);
+}
+
+// Each snapshot scores the previous snapshot's GP at the keyframes new in it against their
+// saliency (SaliencyCalibration); the predictions P_L is taken over are recalibrated by them,
+// unless calibrate_saliency is off.
+TEST(ActiveSlamPluginTest, ScoresTheGpAtEachNewKeyframeAndRecalibratesItsPredictions) {
+  testing::SurveyFixtureOptions two_lines;
+  two_lines.tracklines = 2;
+  auto before = testing::MakeSurveyFixture(two_lines);
+  auto after = testing::MakeSurveyFixture();  // the same survey with a third trackline
+  const int new_keyframes = after->problem.snapshot->num_nodes() - before->problem.snapshot->num_nodes();
+  ASSERT_GT(new_keyframes, 0);
+
+  for (const bool calibrate : {true, false}) {
+    SCOPED_TRACE(calibrate ? "calibrate_saliency on" : "calibrate_saliency off");
+    PluginConfig config = SmallEventConfig();
+    ASSERT_TRUE(config.Set("calibrate_saliency", calibrate ? "true" : "false").ok());
+    ActiveSlamPlugin plugin;
+    ASSERT_TRUE(plugin.Initialize(config).ok());
+    double relative_variance = 0.0;
+    EXPECT_EQ(plugin.PredictSaliency(Eigen::Vector3d::Zero(), &relative_variance).status().code(),
+              StatusCode::kFailedPrecondition);
+    ASSERT_TRUE(plugin.OnSnapshot(before->problem.snapshot).ok());
+    EXPECT_EQ(plugin.saliency_calibration().observations(), 0);
+    const std::shared_ptr<const SaliencyGp> gp_before = plugin.saliency();
+
+    // What the calibration must have learned: the first GP at the third trackline's keyframes.
+    SaliencyCalibration expected;
+    const InformationSnapshot& snapshot = *after->problem.snapshot;
+    for (int i = before->problem.snapshot->num_nodes(); i < snapshot.num_nodes(); ++i) {
+      const SaliencyPrediction at = *gp_before->Predict(snapshot.position(i));
+      ASSERT_TRUE(expected.Record(at, gp_before->RelativeVariance(at), snapshot.metadata(i).local_saliency).ok());
+    }
+    ASSERT_TRUE(plugin.OnSnapshot(after->problem.snapshot).ok());
+    ASSERT_TRUE(plugin.OnSnapshot(after->problem.snapshot).ok());  // nothing new: nothing scored
+    EXPECT_EQ(plugin.saliency_calibration().observations(), new_keyframes);
+    for (int c = 0; c < expected.options().contexts; ++c) {
+      EXPECT_EQ(plugin.saliency_calibration().means(c), expected.means(c)) << "context " << c;
+      EXPECT_EQ(plugin.saliency_calibration().excess_variances(c), expected.excess_variances(c));
+    }
+
+    const Eigen::Vector3d position = after->keyframes[30].translation + Eigen::Vector3d(0.2, 6.0, 0.0);  // unknown ground, as the third trackline was to the first GP
+    auto predicted = plugin.PredictSaliency(position, &relative_variance);
+    ASSERT_TRUE(predicted.ok());
+    const SaliencyPrediction raw = *plugin.saliency()->Predict(position);
+    EXPECT_EQ(relative_variance, plugin.saliency()->RelativeVariance(raw));
+    ASSERT_EQ(expected.ContextOf(relative_variance), expected.ContextOf(1.0));
+    const SaliencyPrediction recalibrated = expected.Calibrate(raw, relative_variance);
+    ASSERT_GT(std::abs(recalibrated.mean - raw.mean), 1e-3) << "the check below would prove nothing";
+    const SaliencyPrediction want = calibrate ? recalibrated : raw;
+    EXPECT_EQ(predicted->mean, want.mean);
+    EXPECT_EQ(predicted->variance, want.variance);
+  }
 }
 
 TEST(ActiveSlamPluginTest, BadConfigNamesTheKey) {

@@ -169,6 +169,31 @@ TEST(RenderedImageryTest, SalientPairsRegisterUnderLightingChange) {
   ExpectPairsRegisterAccurately(*imagery::ReadGrayImage(aero1), 0.3, 2, 2.0 * kDegree, 1.0 * kDegree);
 }
 
+// Two views of basin-band 1.5 m apart, barely overlapping (keyframes 38 and 215 of a rendered
+// survey, seed 2, at their true poses): the homography found between them decomposes into NaN
+// rotations and translations. That is no pose, not a NaN bearing passed on to SLAM.
+TEST(RenderedImageryTest, AHomographyThatDecomposesIntoNanGivesNoPose) {
+  OASIS_REQUIRE_SHARED_FILE(aero1, "images/aero1.jpg");
+  const survey::World world = BasinBand();
+  const auto renderer = SurveyRenderer::Create(world, *imagery::ReadGrayImage(aero1), RenderOptions());
+  ASSERT_TRUE(renderer.ok()) << renderer.status().ToString();
+  RenderedImagery imagery(*renderer, 2);
+  const Pose3 a(Eigen::Vector3d(1.5946589047644002, 0.60389405349694214, -4.9960793836512885),
+                Eigen::Quaterniond(0.99999935412060947, 0.0011279404446858053, 0.00013640444122730541,
+                                   3.0042397076284323e-05));
+  const Pose3 b(Eigen::Vector3d(0.55223499571935908, 1.627597156324931, -5.094902107492115),
+                Eigen::Quaterniond(0.99997710112131288, -0.00486977074171704, -0.00088632459873180976,
+                                   -0.0046148666984552828));
+  ASSERT_TRUE(imagery.Capture(0, a).ok());
+  ASSERT_TRUE(imagery.Capture(1, b).ok());
+  const auto registration = imagery.Register(0, 1);
+  ASSERT_TRUE(registration.ok()) << registration.status().ToString();
+  EXPECT_FALSE(registration->success);
+  EXPECT_NE(registration->reason.find("no pose"), std::string::npos) << registration->reason;
+  EXPECT_TRUE(std::isfinite(registration->measurement.azimuth));
+  EXPECT_TRUE(std::isfinite(registration->measurement.elevation));
+}
+
 TEST(RenderedImageryTest, BlurredSurfaceScoresLowerAndDoesNotRegister) {
   OASIS_REQUIRE_SHARED_FILE(aero1, "images/aero1.jpg");
   const survey::World world = BasinBand();  // salient for v < 0.9, background 0.15 beyond

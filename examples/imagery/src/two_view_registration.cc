@@ -58,8 +58,10 @@ Status CheckFeatures(const ImageFeatures& features, const char* which) {
 }
 
 // The 5-DOF measurement from the relative pose x_b = R x_a + t: camera b's centre in camera a is
-// −Rᵀt, its rotation Rᵀ.
+// −Rᵀt, its rotation Rᵀ. A pose with a non-finite entry (OpenCV's decompositions of a degenerate
+// matrix) is no pose: pose_found stays false.
 void SetRelativePose(const cv::Mat& R, const cv::Mat& t, TwoViewRegistration* result) {
+  if (R.empty() || t.empty() || !cv::checkRange(R) || !cv::checkRange(t)) return;
   Eigen::Matrix3d R_b_a;
   Eigen::Vector3d t_b;
   for (int r = 0; r < 3; ++r) {
@@ -92,7 +94,8 @@ void SetPoseFromHomography(const cv::Mat& H, const cv::Matx33d& K, const std::ve
   cv::filterHomographyDecompByVisibleRefpoints(rotations, normals, normalized_a, normalized_b, visible);
   int best = -1;
   for (const int k : visible) {
-    if (cv::norm(translations[k]) < kMinimumParallax) continue;  // too little baseline for a bearing
+    // Too little baseline for a bearing, or not finite (a degenerate H decomposes into NaN).
+    if (!cv::checkRange(rotations[k]) || !(cv::norm(translations[k]) >= kMinimumParallax)) continue;
     if (best < 0 || std::abs(normals[k].at<double>(2)) > std::abs(normals[best].at<double>(2))) best = k;
   }
   if (best >= 0) SetRelativePose(rotations[best], translations[best], result);

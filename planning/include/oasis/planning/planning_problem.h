@@ -18,6 +18,7 @@ namespace oasis {
 class SaliencyGp;
 class LinkModel;
 class LinkCalibration;
+class SaliencyCalibration;
 
 // The surveyed area: a rectangle origin + a·axis_u + b·axis_v, a ∈ [0, length_u], b ∈ [0, length_v]
 // (seafloor: a horizontal rectangle at the survey depth; hull: a vertical one along the hull).
@@ -44,6 +45,9 @@ struct PlanningProblem {
   SurveyRegion region;
 
   std::shared_ptr<const SaliencyGp> saliency;  // predicts S_L at virtual poses
+  // Recalibrates the GP's predictions against the saliency images then had (SaliencyCalibration)
+  // before they enter P_L; null: the GP's predictions as they are.
+  std::shared_ptr<const SaliencyCalibration> saliency_calibration;
   std::shared_ptr<const LinkModel> link_model;  // registration success g and P_L
   // Maps the link model's P_L to the probability the planner uses (LinkCalibration, fitted to the
   // outcomes so far); null: P_L as the link model gives it.

@@ -189,6 +189,11 @@ struct SaliencyPrediction {
   double variance = 0.0;  // ≥ 0 (negative values are clamped); σ0 away from all training points
 };
 
+// The class of a relative variance r = σ²/σ0 among `classes` equal classes of [0, 1]: ⌊r C⌋, the
+// last closed; r is clamped to [0, 1] and NaN counts as 1 (nothing known). The contexts in which
+// LinkCalibration and SaliencyCalibration calibrate apart. classes ≥ 1.
+int RelativeVarianceClass(double relative_variance, int classes);
+
 class SaliencyGp {
  public:
   // A GP with default options (valid by construction), untrained.

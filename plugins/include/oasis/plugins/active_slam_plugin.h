@@ -12,7 +12,9 @@
 // and calibration as they stood) against the outcome. Those pairs recalibrate P_L online
 // (LinkCalibration, in the context of the GP's relative variance there) and make the run's reliability diagram (link_reliability()). The prediction is
 // honest only while the latest snapshot does not yet hold the new keyframe's saliency: report an
-// attempt before dispatching a snapshot that contains its keyframe.
+// attempt before dispatching a snapshot that contains its keyframe. Likewise each snapshot scores
+// the GP of the previous one at the keyframes new in it, against their saliency: those pairs
+// recalibrate the GP's predictions (SaliencyCalibration) before P_L is taken over them.
 //
 // Config keys (all optional; defaults in brackets):
 //   survey:  keyframe_spacing (Δd: the GP's along-track unit and the odometry step) [0.5]
@@ -30,7 +32,9 @@
 //            survey_plane (horizontal: seafloor | vertical: hull, horizontal tracklines |
 //            vertical_lanes: hull, tracklines down the hull) [horizontal], fit_gp [true],
 //            fit_gp_every (refit the hyperparameters on every N-th snapshot, keep them between;
-//            the GP itself is retrained on every snapshot) [1]
+//            the GP itself is retrained on every snapshot) [1], calibrate_saliency (score the
+//            GP's prediction at each new keyframe against its image's saliency and recalibrate
+//            the predictions P_L is taken over, SaliencyCalibration) [true]
 //   models:  footprint [1.5], min_link_age (seconds: no registrations expected with keyframes
 //            younger than this, as the robot's SLAM tries none) [0], speed (m/s: ages are taken
 //            when the robot can first get to a virtual pose; 0: at the current keyframe) [0],
@@ -52,6 +56,7 @@
 #include "oasis/planning/link_calibration.h"
 #include "oasis/planning/link_model.h"
 #include "oasis/planning/rrg_planner.h"
+#include "oasis/planning/saliency_calibration.h"
 #include "oasis/planning/saliency_gp.h"
 #include "oasis/plugins/plugin.h"
 
@@ -84,9 +89,15 @@ class ActiveSlamPlugin final : public Plugin {
   // saliency outside [0, 1]; nothing is recorded then.
   Status RecordRegistrationAttempt(const RegistrationAttempt& attempt);
   Status RecordRegistrationAttempt(double target_saliency, double virtual_saliency, bool success);
+  // The GP's prediction at a position, recalibrated when calibrate_saliency is on, and the GP's
+  // relative variance there (the calibrations' context). FailedPrecondition before the first
+  // snapshot.
+  StatusOr<SaliencyPrediction> PredictSaliency(const Eigen::Vector3d& position,
+                                               double* relative_variance) const;
 
   const LinkModel& link_model() const { return *link_model_; }
   const LinkCalibration& link_calibration() const { return *link_calibration_; }
+  const SaliencyCalibration& saliency_calibration() const { return *saliency_calibration_; }
   // The predictions scored so far (calibrated, as the planner would have used them) against their
   // outcomes: the reliability diagram.
   const ProbabilityBins& link_reliability() const { return link_reliability_; }
@@ -98,6 +109,9 @@ class ActiveSlamPlugin final : public Plugin {
   StatusOr<PlanningProblem> MakeProblem(NodeId current_node,
                                         const std::vector<Pose3>& lookahead) const;
   SurveyRegion RegionFor(const Pose3& current) const;
+  // Records, for each keyframe of `snapshot` with a saliency that the previous snapshot did not
+  // hold, the previous GP's prediction there against that saliency (SaliencyCalibration).
+  Status ScoreSaliencyPredictions(const InformationSnapshot& snapshot);
 
   // Everything Initialize reads from the config (defaults as listed above).
   struct Settings {
@@ -107,6 +121,7 @@ class ActiveSlamPlugin final : public Plugin {
     SaliencyGpOptions gp;
     bool fit_gp = true;
     int fit_gp_every = 1;
+    bool calibrate_saliency = true;
     bool warm_start = false;
     double footprint = 1.5;
     double min_link_age = 0.0;
@@ -123,6 +138,8 @@ class ActiveSlamPlugin final : public Plugin {
 
   std::shared_ptr<LinkModel> link_model_ = std::make_shared<LinkModel>();
   std::shared_ptr<LinkCalibration> link_calibration_ = std::make_shared<LinkCalibration>();
+  std::shared_ptr<SaliencyCalibration> saliency_calibration_ =
+      std::make_shared<SaliencyCalibration>();
   ProbabilityBins link_reliability_;
   std::shared_ptr<const SaliencyGp> saliency_;
   std::shared_ptr<const InformationSnapshot> snapshot_;
