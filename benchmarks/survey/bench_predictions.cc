@@ -12,7 +12,8 @@
 // Prints a line per seed and the pooled figures: the median of |predicted/actual − 1| and of
 // predicted/actual − 1 over all executed events, Σ expected and made registrations and their
 // ratio, the reliability diagram pooled over the seeds with the largest |observed − predicted|
-// among bins of ≥ 20 attempts, and the wall time.
+// among bins of ≥ 20 attempts, the probability that calibrated predictions would leave all of
+// those bins within 0.10 (CalibratedChanceWithin: how much of a miss is noise), and the wall time.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
@@ -28,6 +29,7 @@
 #include "oasis/core/atomic_file.h"
 #include "oasis/examples/flag_lists.h"
 #include "oasis/examples/json_writer.h"
+#include "oasis/planning/link_calibration.h"
 #include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
@@ -46,6 +48,9 @@ namespace oasis::benchmarks {
 namespace {
 
 using survey::SurveyResult;
+
+// The bound issue 13 sets on every reliability bin of >= kReliabilityMinAttempts attempts.
+constexpr double kReliabilityTolerance = 0.10;
 
 int Fail(int code, const Status& status) {
   std::fprintf(stderr, "bench_predictions: %s\n", status.ToString().c_str());
@@ -143,6 +148,11 @@ int Main() {
   std::printf("largest |observed - predicted| over bins with >= %d attempts: %.3f; %d of those %d bins "
               "are more than 2 standard errors off\n",
               survey::kReliabilityMinAttempts, worst, beyond_two, counted);
+  // How demanding "every such bin within 0.10" is for bins of these sizes.
+  const double calibrated_chance =
+      CalibratedChanceWithin(bins, survey::kReliabilityMinAttempts, kReliabilityTolerance);
+  std::printf("calibrated predictions would leave every one of those bins within %.2f with probability %.2f\n",
+              kReliabilityTolerance, calibrated_chance);
   std::printf("wall time: %.1f s summed over the runs\n", wall);
 
   if (!FLAGS_json.empty()) {
@@ -158,6 +168,7 @@ int Main() {
     json.Key("largest_reliability_gap").Double(worst);
     json.Key("reliability_bins_counted").Int(counted);
     json.Key("reliability_bins_beyond_two_standard_errors").Int(beyond_two);
+    json.Key("calibrated_chance_within_tolerance").Double(calibrated_chance);
     json.Key("wall_seconds").Double(wall);
     json.EndObject();
     const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");

@@ -59,6 +59,31 @@ Status ProbabilityBins::Add(double predicted, bool success) {
   return Status::Ok();
 }
 
+double CalibratedChanceWithin(const std::vector<ProbabilityBins::Bin>& bins, int min_predictions,
+                              double tolerance) {
+  constexpr double kSlack = 1e-12;  // k/n exactly at p̄ ± tolerance counts as within
+  double chance = 1.0;
+  for (const ProbabilityBins::Bin& bin : bins) {
+    const int n = bin.predictions;
+    if (n == 0 || n < min_predictions) continue;
+    const double p = bin.mean_predicted();
+    double within = 0.0;
+    if (p <= 0.0 || p >= 1.0) {
+      within = 1.0;  // every outcome is p̄ itself
+    } else {
+      const double log_p = std::log(p), log_q = std::log1p(-p);
+      const double log_n_factorial = std::lgamma(n + 1.0);
+      for (int k = 0; k <= n; ++k) {
+        if (std::abs(static_cast<double>(k) / n - p) > tolerance + kSlack) continue;
+        within += std::exp(log_n_factorial - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) +
+                           k * log_p + (n - k) * log_q);
+      }
+    }
+    chance *= std::min(within, 1.0);
+  }
+  return chance;
+}
+
 Status LinkCalibrationOptions::Validate() const {
   std::ostringstream message;
   if (bins < 1 || bins > kMaxBins) {

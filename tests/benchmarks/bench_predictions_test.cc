@@ -25,6 +25,11 @@ TEST(BenchPredictionsTest, WritesThePooledFigures) {
   EXPECT_GT(testing::JsonNumber(figures, "events"), 0.0) << figures;
   EXPECT_GE(testing::JsonNumber(figures, "expected_registrations"), 0.0) << figures;
   EXPECT_GT(testing::JsonNumber(figures, "wall_seconds"), 0.0) << figures;
+  const double chance = testing::JsonNumber(figures, "calibrated_chance_within_tolerance");
+  EXPECT_GE(chance, 0.0) << figures;
+  EXPECT_LE(chance, 1.0) << figures;
+  EXPECT_NE(run.output.find("calibrated predictions would leave every one of those bins within 0.10"),
+            std::string::npos) << run.output;
 }
 
 TEST(BenchPredictionsTest, RefusesBadSeeds) {

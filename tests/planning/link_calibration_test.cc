@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace oasis {
 namespace {
@@ -173,6 +175,47 @@ TEST(ProbabilityBinsTest, TalliesPerBin) {
   EXPECT_EQ(pooled.predictions, 4);
   EXPECT_EQ(pooled.successes, 2);
   EXPECT_NEAR(pooled.mean_predicted(), 0.15, 1e-15);
+}
+
+// The reference: Σ C(n, k) p^k (1 − p)^(n−k) over the k with |k/n − p| ≤ tolerance, C(n, k)
+// from Pascal's triangle.
+double BinomialWithin(int n, double p, double tolerance) {
+  std::vector<double> row{1.0};
+  for (int m = 1; m <= n; ++m) {
+    std::vector<double> next(m + 1, 1.0);
+    for (int k = 1; k < m; ++k) next[k] = row[k - 1] + row[k];
+    row = next;
+  }
+  double sum = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    if (std::abs(static_cast<double>(k) / n - p) <= tolerance + 1e-12) {
+      sum += row[k] * std::pow(p, k) * std::pow(1.0 - p, n - k);
+    }
+  }
+  return sum;
+}
+
+ProbabilityBins::Bin BinOf(int n, double predicted) {
+  ProbabilityBins bins;
+  for (int k = 0; k < n; ++k) EXPECT_TRUE(bins.Add(predicted, k % 2 == 0).ok());
+  return bins.bins()[std::min(static_cast<int>(predicted * 10), 9)];
+}
+
+// How likely calibrated predictions meet a reliability bound: the exact binomial sum per bin,
+// multiplied over the bins that have enough attempts.
+TEST(CalibratedChanceWithinTest, IsTheProductOfTheBinsExactBinomialSums) {
+  const ProbabilityBins::Bin twenty_at_half = BinOf(20, 0.5);
+  EXPECT_NEAR(CalibratedChanceWithin({twenty_at_half}, 20, 0.10), 772616.0 / 1048576.0, 1e-12);
+  const ProbabilityBins::Bin thirty_seven = BinOf(37, 0.3), few = BinOf(12, 0.75), none;
+  const double expected = BinomialWithin(20, twenty_at_half.mean_predicted(), 0.10) *
+                          BinomialWithin(37, thirty_seven.mean_predicted(), 0.10);
+  EXPECT_NEAR(CalibratedChanceWithin({twenty_at_half, few, thirty_seven, none}, 20, 0.10), expected, 1e-12);
+  // With the few counted as well, their factor joins the product.
+  EXPECT_NEAR(CalibratedChanceWithin({twenty_at_half, few, thirty_seven}, 10, 0.10),
+              expected * BinomialWithin(12, few.mean_predicted(), 0.10), 1e-12);
+  EXPECT_EQ(CalibratedChanceWithin({few}, 20, 0.10), 1.0);
+  // Larger bins are held to the bound more surely.
+  EXPECT_GT(CalibratedChanceWithin({BinOf(400, 0.5)}, 20, 0.10), 0.9999);
 }
 
 }  // namespace

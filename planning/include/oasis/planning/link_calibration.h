@@ -75,6 +75,16 @@ class ProbabilityBins {
   double predicted_sum_ = 0.0;
 };
 
+// How demanding a bound on a reliability diagram is for bins of these sizes: the probability that
+// calibrated predictions would leave every bin of at least `min_predictions` within `tolerance`
+// of its mean prediction, |observed − mean predicted| ≤ tolerance. Each bin's successes are taken
+// as Binomial(n, p̄), p̄ its mean prediction (attempts calibrated at their own probabilities
+// scatter a little less: a Poisson-binomial has at most that variance), independent across
+// bins, so the probability is the product over the bins of the exact binomial sums. 1 when no bin
+// qualifies. (A bin of 20 attempts at 0.5 is within 0.10 with probability 0.737.)
+double CalibratedChanceWithin(const std::vector<ProbabilityBins::Bin>& bins, int min_predictions,
+                              double tolerance);
+
 struct LinkCalibrationOptions {
   // Bins over the predicted probability. Default 10, range [1, 1000].
   int bins = 10;
