@@ -3,7 +3,9 @@
 // proposed planner at its planning events) and the files a run writes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include "oasis/survey/nominal_policy.h"
 #include "oasis/survey/survey_output.h"
@@ -178,6 +180,39 @@ TEST(SurveySimulatorTest, WritesTheSummaryTablesAndPictures) {
   const std::string trajectory = testing::ReadFile(dir + "/trajectory.csv");
   EXPECT_EQ(static_cast<size_t>(std::count(trajectory.begin(), trajectory.end(), '\n')),
             result.keyframes.size() + 1);
+}
+
+// A front end whose every image is salient and every registration "succeeds" with a NaN
+// bearing (as OpenCV's decomposition of a degenerate homography once gave).
+class NanBearingImagery final : public KeyframeImagery {
+ public:
+  const char* name() const override { return "nan-bearing"; }
+  StatusOr<double> Capture(NodeId, const Pose3&) override { return 0.9; }
+  StatusOr<KeyframeRegistration> Register(NodeId, NodeId) override {
+    ++registrations_;
+    KeyframeRegistration registration;
+    registration.success = true;
+    registration.measurement.azimuth = std::nan("");
+    return registration;
+  }
+  ImageryTimings timings() const override { return {}; }
+  int registrations_ = 0;
+};
+
+// Such a measurement is dropped, as a failed registration: the survey finishes.
+TEST(SurveySimulatorTest, ANonFiniteRegistrationIsDroppedAndTheSurveyGoesOn) {
+  auto imagery = std::make_unique<NanBearingImagery>();
+  const NanBearingImagery* front_end = imagery.get();
+  auto simulator = SurveySimulator::Create(SmallScenario(), Strategy::kDeterministic, 1, std::move(imagery));
+  ASSERT_TRUE(simulator.ok()) << simulator.status().ToString();
+  const StatusOr<SurveyResult> result = (*simulator)->Run();
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_GT(front_end->registrations_, 0) << "the check proves nothing";
+  EXPECT_EQ(static_cast<int>(result->registrations.size()), front_end->registrations_);
+  for (const RegistrationRecord& record : result->registrations) EXPECT_FALSE(record.success);
+  EXPECT_EQ(result->Summarize().loop_closures, 0);
+  // The whole nominal policy was surveyed, not stopped at the first such registration.
+  EXPECT_GE(result->Summarize().path_length_m, 0.98 * NominalPolicy{World(SmallScenario())}.length());
 }
 
 TEST(SurveySimulatorTest, RefusesAnInvalidScenario) {
