@@ -70,17 +70,21 @@ CameraPair Cameras(const Pose3& T_w_a, const Pose3& T_w_b, const Pose3& T_v_c) {
 
 }  // namespace
 
+Status CameraRegistrationMeasurement::Validate() const {
+  OASIS_RETURN_IF_ERROR(CheckFinite("azimuth", azimuth));
+  OASIS_RETURN_IF_ERROR(CheckFinite("elevation", elevation));
+  if (std::abs(elevation) > 0.5 * kPi) {
+    std::ostringstream message;
+    message << "camera registration elevation must be in [-pi/2, pi/2], got " << elevation;
+    return InvalidArgumentError(message.str());
+  }
+  return CheckUnitQuaternion("rotation R_ca_cb", R_ca_cb);
+}
+
 StatusOr<CameraRegistrationFactor> CameraRegistrationFactor::Create(
     const CameraRegistrationMeasurement& measured, const Matrix5d& information,
     const Pose3& T_v_c) {
-  OASIS_RETURN_IF_ERROR(CheckFinite("azimuth", measured.azimuth));
-  OASIS_RETURN_IF_ERROR(CheckFinite("elevation", measured.elevation));
-  if (std::abs(measured.elevation) > 0.5 * kPi) {
-    std::ostringstream message;
-    message << "camera registration elevation must be in [-pi/2, pi/2], got " << measured.elevation;
-    return InvalidArgumentError(message.str());
-  }
-  OASIS_RETURN_IF_ERROR(CheckUnitQuaternion("rotation R_ca_cb", measured.R_ca_cb));
+  OASIS_RETURN_IF_ERROR(measured.Validate());
   OASIS_RETURN_IF_ERROR(CheckUnitQuaternion("extrinsic T_v_c rotation", T_v_c.rotation));
   if (!T_v_c.translation.allFinite()) {
     return InvalidArgumentError("camera registration extrinsic T_v_c translation must be finite");

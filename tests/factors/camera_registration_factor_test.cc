@@ -250,18 +250,28 @@ TEST(CameraRegistrationFactorTest, RefusesBadInputNamingTheField) {
     EXPECT_NE(factor.status().message().find(field), std::string::npos)
         << factor.status().message();
   };
+  // A bad measurement: refused alike by the measurement's own Validate (what the survey's front
+  // end checks) and by Create.
+  auto expect_invalid = [&](const CameraRegistrationMeasurement& m, const std::string& field) {
+    const Status valid = m.Validate();
+    ASSERT_FALSE(valid.ok()) << field;
+    EXPECT_EQ(valid.code(), StatusCode::kInvalidArgument);
+    EXPECT_NE(valid.message().find(field), std::string::npos) << valid.message();
+    expect_refused(m, information, T_v_c, field);
+  };
   CameraRegistrationMeasurement m;
   m.azimuth = kNaN;
-  expect_refused(m, information, T_v_c, "azimuth");
+  expect_invalid(m, "azimuth");
   m = {};
   m.elevation = kNaN;
-  expect_refused(m, information, T_v_c, "elevation");
+  expect_invalid(m, "elevation");
   m.elevation = 2.0;
-  expect_refused(m, information, T_v_c, "elevation");
+  expect_invalid(m, "elevation");
   m = {};
   m.R_ca_cb = Eigen::Quaterniond(1.0, 0.1, 0.0, 0.0);
-  expect_refused(m, information, T_v_c, "R_ca_cb");
+  expect_invalid(m, "R_ca_cb");
   m = {};
+  EXPECT_TRUE(m.Validate().ok());
   expect_refused(m, information, Pose3(T_v_c.translation, Eigen::Quaterniond(0.0, 0.0, 0.0, 2.0)),
                  "T_v_c");
   expect_refused(m, information, Pose3(Eigen::Vector3d(kNaN, 0, 0), T_v_c.rotation), "T_v_c");

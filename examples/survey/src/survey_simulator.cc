@@ -276,13 +276,12 @@ StatusOr<bool> SurveySimulator::Impl::Register(NodeId target, NodeId current, do
   if (imagery_ != nullptr) {
     OASIS_ASSIGN_OR_RETURN(const KeyframeRegistration registered, imagery_->Register(target, current));
     if (!registered.success) return false;
-    // A front end's measurement that is not finite cannot be added: the robot drops it (a failed
+    // A front end's measurement SLAM cannot add (a NaN bearing, say): the robot drops it (a failed
     // registration) and says so, rather than ending its mission.
-    if (!std::isfinite(registered.measurement.azimuth) || !std::isfinite(registered.measurement.elevation) ||
-        !registered.measurement.R_ca_cb.coeffs().allFinite()) {
+    const Status valid = registered.measurement.Validate();
+    if (!valid.ok()) {
       LOG(WARNING) << "keyframe " << current << " against " << target << ": the " << imagery_->name()
-                   << " registration is not finite (azimuth " << registered.measurement.azimuth << ", elevation "
-                   << registered.measurement.elevation << "): counted as failed";
+                   << " registration is dropped, counted as failed: " << valid.message();
       return false;
     }
     *measurement = registered.measurement;

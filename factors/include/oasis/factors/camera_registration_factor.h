@@ -34,15 +34,19 @@ struct CameraRegistrationMeasurement {
   double azimuth = 0.0;
   double elevation = 0.0;
   Eigen::Quaterniond R_ca_cb = Eigen::Quaterniond::Identity();
+
+  // InvalidArgument naming the field and its value unless both angles are finite, |elevation| ≤
+  // π/2 and R_ca_cb is unit within 1e-6: what CameraRegistrationFactor::Create accepts.
+  Status Validate() const;
 };
 
 class CameraRegistrationFactor final : public PoseFactor {
  public:
   using Matrix5d = Eigen::Matrix<double, 5, 5>;
 
-  // Fails when an angle is not finite, |elevation| > π/2, a quaternion (R_ca_cb, T_v_c) is not
-  // unit within 1e-6, T_v_c's translation is not finite, or the information is not symmetric
-  // positive definite.
+  // Fails when the measurement is invalid (CameraRegistrationMeasurement::Validate), T_v_c's
+  // rotation is not unit within 1e-6 or its translation not finite, or the information is not
+  // symmetric positive definite.
   static StatusOr<CameraRegistrationFactor> Create(const CameraRegistrationMeasurement& measured,
                                                    const Matrix5d& information, const Pose3& T_v_c);
 
