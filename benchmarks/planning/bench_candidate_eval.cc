@@ -450,13 +450,15 @@ int Main() {
               "once-per-event work included)\n",
               std::to_string(FLAGS_naive_candidates).c_str(), FLAGS_naive_seconds,
               FLAGS_candidates);
+  std::printf("(the evaluator's kernels: %s)\n", ReducedPathEvaluator::KernelName());
   if (rows.size() >= 2) {
     std::printf("fast per-candidate time, largest size / smallest: %.2f\n",
                 rows.back().fast_ms / rows.front().fast_ms);
   }
   if (!FLAGS_json.empty()) {
     JsonWriter json;
-    json.BeginObject().Key("rows").BeginArray();
+    json.BeginObject().Key("evaluator_kernels").String(ReducedPathEvaluator::KernelName());
+    json.Key("rows").BeginArray();
     for (const Row& r : rows) {
       json.BeginObject()
           .Key("poses").Int(r.poses)

@@ -2,6 +2,9 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <vector>
+
+#include "dense_kernels.h"
 
 namespace oasis {
 namespace {
@@ -56,12 +59,19 @@ void ReducedPathEvaluator::Predict(const EdgeStep& step, bool from_current,
                                    Eigen::Ref<Eigen::MatrixXd> P) const {
   const Eigen::Index n = P.rows();
   const Eigen::Index first = from_current ? kBlock : 0;  // the columns x_k's rows get
-  const Eigen::Matrix<double, kBlock, Eigen::Dynamic> row =
-      step.transition * P.block(first, first, kBlock, n - first);
-  const Matrix6d variance = row.leftCols<kBlock>() * step.transition.transpose() +
-                            step.process_covariance;
-  P.block(0, first, kBlock, n - first) = row;
-  P.block(first, 0, n - first, kBlock) = row.transpose();
+  const Eigen::Index m = n - first;
+  // x_k's new column block, (F P_{x,·})ᵀ = P_{·,x} Fᵀ over rows first … n − 1 (P is symmetric).
+  thread_local std::vector<double> buffer;
+  buffer.assign(static_cast<size_t>(m * kBlock), 0.0);
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kBlock>> column(buffer.data(), m, kBlock);
+  const Matrix6d transition_transpose = step.transition.transpose();
+  planning_internal::SelectedDenseKernels().multiply_add(
+      m, kBlock, kBlock, P.data() + first + first * P.outerStride(), P.outerStride(),
+      transition_transpose.data(), kBlock, column.data(), m);
+  const Matrix6d variance =
+      step.transition * column.topRows<kBlock>() + step.process_covariance;  // F Σ Fᵀ + Q
+  P.block(first, 0, m, kBlock) = column;
+  P.block(0, first, kBlock, m) = column.transpose();
   P.topLeftCorner<kBlock, kBlock>() = 0.5 * (variance + variance.transpose());
 }
 
@@ -100,33 +110,41 @@ Status ReducedPathEvaluator::Augment(int keyframe, Eigen::Index n, ReducedPathSt
 
 // P ← P − G (I + Vᵀ P_II V)⁻¹ Gᵀ with G = P_{·,I} V: the information form's Λ + E Ω Eᵀ, inverted
 // by Woodbury, as a symmetric rank-q update of P. A fixed target's rows of V are dropped (its pose
-// is exact).
+// is exact). With LLᵀ = I + Vᵀ P_II V and X = G L⁻ᵀ, the update is P ← P − X Xᵀ; the n × q and
+// n × n products run in the kernels of dense_kernels.h.
 Status ReducedPathEvaluator::Update(const EdgeStep& step, const ReducedPathState& state,
                                     Eigen::Ref<Eigen::MatrixXd> P) const {
   const Eigen::MatrixXd& V = step.measurement_root;
-  if (V.cols() == 0) return Status::Ok();
+  const Eigen::Index q = V.cols();
+  if (q == 0) return Status::Ok();
   // (first state row, first row of V) of each pose the measurements touch: x_k, then the targets.
-  std::vector<std::pair<int, int>> poses = {{0, 0}};
+  thread_local std::vector<std::pair<int, int>> poses;  // reused across steps, as the buffers
+  poses.assign(1, {0, 0});
   for (size_t j = 0; j < step.registration_targets.size(); ++j) {
     const int row = RowOf(state, step.registration_targets[j]);
     if (row >= 0) poses.emplace_back(row, kBlock * (1 + static_cast<int>(j)));  // else fixed
   }
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(P.rows(), V.cols());
+  const planning_internal::DenseKernels& kernels = planning_internal::SelectedDenseKernels();
+  const Eigen::Index n = P.rows();
+  thread_local std::vector<double> buffer;  // G (then X) and I + Vᵀ P_II V
+  buffer.resize(static_cast<size_t>((n + q) * q));
+  Eigen::Map<Eigen::MatrixXd> G(buffer.data(), n, q);
+  Eigen::Map<Eigen::MatrixXd> inner(buffer.data() + n * q, q, q);
+  G.setZero();
   for (const auto& [state_row, v_row] : poses) {
-    G.noalias() += P.middleCols<kBlock>(state_row) * V.middleRows<kBlock>(v_row);
+    kernels.multiply_add(n, kBlock, q, P.data() + state_row * P.outerStride(), P.outerStride(),
+                         V.data() + v_row, V.outerStride(), G.data(), n);
   }
-  Eigen::MatrixXd inner = Eigen::MatrixXd::Identity(V.cols(), V.cols());
-  for (const auto& [state_row, v_row] : poses) {
-    inner.noalias() += V.middleRows<kBlock>(v_row).transpose() * G.middleRows<kBlock>(state_row);
+  inner.setIdentity();
+  for (const auto& [state_row, v_row] : poses) {  // inner dimension 6: no blocked product
+    inner.noalias() += V.middleRows<kBlock>(v_row).transpose().lazyProduct(G.middleRows<kBlock>(state_row));
   }
   const Eigen::LLT<Eigen::MatrixXd> factor(inner);
   if (factor.info() != Eigen::Success) {
     return NumericalFailureError("a path's measurement update is not positive definite");
   }
-  Eigen::MatrixXd K = G.transpose();
-  factor.matrixL().solveInPlace(K);  // L⁻¹Gᵀ: P ← P − KᵀK
-  P.selfadjointView<Eigen::Lower>().rankUpdate(K.transpose(), -1.0);
-  P.triangularView<Eigen::StrictlyUpper>() = P.transpose();
+  kernels.solve_lower_transposed_right(n, q, factor.matrixLLT().data(), q, G.data(), n);
+  kernels.subtract_gram(n, q, G.data(), n, P.data(), P.outerStride());
   return Status::Ok();
 }
 
@@ -184,6 +202,10 @@ StatusOr<std::shared_ptr<const ReducedPathState>> ReducedPathEvaluator::Extend(
     OASIS_RETURN_IF_ERROR(Update(step, *next, next->covariance.topLeftCorner(n, n)));
   }
   return std::shared_ptr<const ReducedPathState>(std::move(next));
+}
+
+const char* ReducedPathEvaluator::KernelName() {
+  return planning_internal::SelectedDenseKernels().name;
 }
 
 StatusOr<PathUncertainty> ReducedPathEvaluator::Uncertainty(const ReducedPathState& state) const {

@@ -17,7 +17,9 @@
 // The terminating covariance is P's x_last block: no factorization per candidate. A child
 // candidate extends its parent's state by its last edge (the planner keeps the states in its
 // candidate tree). Equal to ReferencePathEvaluator to roundoff (the tests check 1e-9). A state
-// holds (6(|T| + 2))² doubles and the prior's Cholesky factor, whatever the map's size.
+// holds (6(|T| + 2))² doubles and the prior's Cholesky factor, whatever the map's size. The
+// update's n × q and n × n products run in raw kernels built for AVX2+FMA and for the baseline,
+// chosen at run time (KernelName()).
 #pragma once
 
 #include <memory>
@@ -65,6 +67,9 @@ class ReducedPathEvaluator final : public PathEvaluator {
 
   // Keyframes whose prior covariance the event has recovered so far.
   int num_cached_keyframes() const { return cache_->num_covered(); }
+
+  // The build of the inner loop's kernels this processor runs: "avx2+fma" or "baseline".
+  static const char* KernelName();
 
  private:
   ReducedPathEvaluator(const CovarianceRecovery* covariance, KeyframeCovarianceCache cache,
