@@ -350,7 +350,7 @@ StatusOr<Row> Measure(int num_poses) {
   row.peak_rss_mb = PeakResidentMegabytes();
   for (size_t c = 1; c < tree.candidates.size(); ++c) {
     const ReducedPathState& state = *states[c];
-    row.state_bytes += sizeof(double) * (state.covariance.size() + state.prior_factor.size());
+    row.state_bytes += sizeof(double) * (state.covariance.size() + state.prior_factor->size());
     row.keyframes_in_state += static_cast<double>(state.keyframes.size());
     for (const EdgeInformation* edge : tree.PathOf(static_cast<int>(c))) {
       row.virtual_poses += edge->num_poses();

@@ -40,7 +40,7 @@ StatusOr<ReducedPathEvaluator> ReducedPathEvaluator::Create(const CovarianceReco
     return NumericalFailureError("the covariance of the current node " +
                                  std::to_string(current_node) + " is not positive definite");
   }
-  root->prior_factor = prior.matrixL();
+  root->prior_factor = std::make_shared<const Eigen::MatrixXd>(prior.matrixL());
   ReducedPathEvaluator evaluator(covariance, std::move(cache), criterion);
   evaluator.root_ = std::move(root);
   return evaluator;
@@ -76,12 +76,13 @@ void ReducedPathEvaluator::Predict(const EdgeStep& step, bool from_current,
 }
 
 // Keyframe t enters by its regression on the state's keyframes S under the prior: P grows from
-// n to n + 6 rows (P and L are allocated at their final size), L from s to s + 6.
-Status ReducedPathEvaluator::Augment(int keyframe, Eigen::Index n, ReducedPathState* state) const {
+// n to n + 6 rows (P and L are allocated at their final size), L (the state's growing prior
+// factor) from s to s + 6.
+Status ReducedPathEvaluator::Augment(int keyframe, Eigen::Index n, ReducedPathState* state,
+                                     Eigen::MatrixXd* prior_factor) const {
   Eigen::MatrixXd& P = state->covariance;
-  Eigen::MatrixXd& prior_factor = state->prior_factor;
   const Eigen::Index s = n - kBlock;  // 6|S|: x_k's rows come first
-  const auto L = prior_factor.topLeftCorner(s, s);
+  const auto L = prior_factor->topLeftCorner(s, s);
   Eigen::MatrixXd prior_cross(s, kBlock);  // Σ_{S,t}
   for (Eigen::Index k = 0; k < s / kBlock; ++k) {
     prior_cross.middleRows<kBlock>(kBlock * k) = cache_->Block(state->keyframes[k], keyframe);
@@ -101,9 +102,9 @@ Status ReducedPathEvaluator::Augment(int keyframe, Eigen::Index n, ReducedPathSt
   P.block(n, 0, kBlock, n) = rows;
   P.block(0, n, n, kBlock) = rows.transpose();
   P.block<kBlock, kBlock>(n, n) = 0.5 * (variance + variance.transpose());
-  prior_factor.block(0, s, s, kBlock).setZero();
-  prior_factor.block(s, 0, kBlock, s) = b.transpose();
-  prior_factor.block<kBlock, kBlock>(s, s) = conditional_factor.matrixL();
+  prior_factor->block(0, s, s, kBlock).setZero();
+  prior_factor->block(s, 0, kBlock, s) = b.transpose();
+  prior_factor->block<kBlock, kBlock>(s, s) = conditional_factor.matrixL();
   state->keyframes.push_back(keyframe);
   return Status::Ok();
 }
@@ -139,7 +140,7 @@ Status ReducedPathEvaluator::Update(const EdgeStep& step, const ReducedPathState
   for (const auto& [state_row, v_row] : poses) {  // inner dimension 6: no blocked product
     inner.noalias() += V.middleRows<kBlock>(v_row).transpose().lazyProduct(G.middleRows<kBlock>(state_row));
   }
-  const Eigen::LLT<Eigen::MatrixXd> factor(inner);
+  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> factor(inner);  // in place, in the buffer
   if (factor.info() != Eigen::Success) {
     return NumericalFailureError("a path's measurement update is not positive definite");
   }
@@ -174,7 +175,7 @@ StatusOr<std::shared_ptr<const ReducedPathState>> ReducedPathEvaluator::Extend(
       }
     }
   }
-  const Eigen::Index s = state.prior_factor.rows();
+  const Eigen::Index s = state.prior_factor->rows();
   const Eigen::Index s_final = s + kBlock * static_cast<Eigen::Index>(entering.size());
   auto next = std::make_shared<ReducedPathState>();
   next->keyframes.reserve(state.keyframes.size() + entering.size());
@@ -186,8 +187,13 @@ StatusOr<std::shared_ptr<const ReducedPathState>> ReducedPathEvaluator::Extend(
   } else {
     next->covariance.block(kBlock, kBlock, s, s) = state.covariance;
   }
-  next->prior_factor.resize(s_final, s_final);
-  next->prior_factor.topLeftCorner(s, s) = state.prior_factor;
+  Eigen::MatrixXd grown_factor;  // the parent's factor and the entering keyframes' rows
+  if (entering.empty()) {
+    next->prior_factor = state.prior_factor;
+  } else {
+    grown_factor.resize(s_final, s_final);
+    grown_factor.topLeftCorner(s, s) = *state.prior_factor;
+  }
   Eigen::Index n = kBlock + s;  // rows of P in use
   bool from_current = !state.has_virtual;
   for (const EdgeStep& step : edge.steps) {
@@ -195,11 +201,14 @@ StatusOr<std::shared_ptr<const ReducedPathState>> ReducedPathEvaluator::Extend(
     from_current = false;
     for (int t : step.registration_targets) {
       if (!snapshot.is_fixed(t) && RowOf(*next, t) < 0) {
-        OASIS_RETURN_IF_ERROR(Augment(t, n, next.get()));
+        OASIS_RETURN_IF_ERROR(Augment(t, n, next.get(), &grown_factor));
         n += kBlock;
       }
     }
     OASIS_RETURN_IF_ERROR(Update(step, *next, next->covariance.topLeftCorner(n, n)));
+  }
+  if (!entering.empty()) {
+    next->prior_factor = std::make_shared<const Eigen::MatrixXd>(std::move(grown_factor));
   }
   return std::shared_ptr<const ReducedPathState>(std::move(next));
 }

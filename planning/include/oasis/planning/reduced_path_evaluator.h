@@ -40,7 +40,9 @@ struct ReducedPathState {
   std::vector<int> keyframes;   // snapshot block indices: c, then T in order of appearance
   bool has_virtual = false;     // whether x_last exists
   Eigen::MatrixXd covariance;   // P, the joint posterior covariance
-  Eigen::MatrixXd prior_factor; // lower Cholesky factor of the keyframes' prior joint covariance
+  // Lower Cholesky factor of the keyframes' prior joint covariance: it only grows as keyframes
+  // enter, so a child that adds none shares its parent's.
+  std::shared_ptr<const Eigen::MatrixXd> prior_factor;
 };
 
 class ReducedPathEvaluator final : public PathEvaluator {
@@ -75,7 +77,8 @@ class ReducedPathEvaluator final : public PathEvaluator {
   ReducedPathEvaluator(const CovarianceRecovery* covariance, KeyframeCovarianceCache cache,
                        UtilityCriterion criterion);
   void Predict(const EdgeStep& step, bool from_current, Eigen::Ref<Eigen::MatrixXd> P) const;
-  Status Augment(int keyframe, Eigen::Index n, ReducedPathState* state) const;
+  Status Augment(int keyframe, Eigen::Index n, ReducedPathState* state,
+                 Eigen::MatrixXd* prior_factor) const;
   Status Update(const EdgeStep& step, const ReducedPathState& state,
                 Eigen::Ref<Eigen::MatrixXd> P) const;
 
