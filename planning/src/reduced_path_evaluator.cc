@@ -83,12 +83,22 @@ Status ReducedPathEvaluator::Augment(int keyframe, Eigen::Index n, ReducedPathSt
   Eigen::MatrixXd& P = state->covariance;
   const Eigen::Index s = n - kBlock;  // 6|S|: x_k's rows come first
   const auto L = prior_factor->topLeftCorner(s, s);
-  Eigen::MatrixXd prior_cross(s, kBlock);  // Σ_{S,t}
+  // b = L⁻¹ Σ_{S,t} and Aᵀ = L⁻ᵀ b, on a row-major panel of 6 columns: each step of the two
+  // substitutions is a contiguous column of L against whole rows of the panel.
+  Eigen::Matrix<double, Eigen::Dynamic, kBlock, Eigen::RowMajor> panel(s, kBlock);
   for (Eigen::Index k = 0; k < s / kBlock; ++k) {
-    prior_cross.middleRows<kBlock>(kBlock * k) = cache_->Block(state->keyframes[k], keyframe);
+    panel.middleRows<kBlock>(kBlock * k) = cache_->Block(state->keyframes[k], keyframe);
   }
-  const Eigen::MatrixXd b = L.triangularView<Eigen::Lower>().solve(prior_cross);
-  const Eigen::MatrixXd a = L.transpose().triangularView<Eigen::Upper>().solve(b);  // Aᵀ
+  for (Eigen::Index l = 0; l < s; ++l) {  // forward: rows below l lose L_il b_l
+    panel.row(l) /= L(l, l);
+    panel.bottomRows(s - l - 1).noalias() -= L.col(l).tail(s - l - 1) * panel.row(l);
+  }
+  const Eigen::Matrix<double, Eigen::Dynamic, kBlock> b = panel;
+  for (Eigen::Index l = s; l-- > 0;) {  // backward with Lᵀ: row l loses Σ_{i>l} L_il a_i
+    panel.row(l) -= L.col(l).tail(s - l - 1).transpose() * panel.bottomRows(s - l - 1);
+    panel.row(l) /= L(l, l);
+  }
+  const Eigen::Matrix<double, Eigen::Dynamic, kBlock> a = panel;  // Aᵀ
   const Matrix6d conditional = cache_->Block(keyframe, keyframe) - b.transpose() * b;
   const Eigen::LLT<Matrix6d> conditional_factor(conditional);
   if (conditional_factor.info() != Eigen::Success) {
@@ -96,11 +106,16 @@ Status ReducedPathEvaluator::Augment(int keyframe, Eigen::Index n, ReducedPathSt
         "the prior joint covariance of the path's keyframes is singular at node " +
         std::to_string(covariance_->snapshot()->node_id(keyframe)));
   }
-  const Eigen::Matrix<double, kBlock, Eigen::Dynamic> rows =
-      a.transpose() * P.block(kBlock, 0, s, n);
-  const Matrix6d variance = conditional + rows.middleCols(kBlock, s) * a;
-  P.block(n, 0, kBlock, n) = rows;
-  P.block(0, n, n, kBlock) = rows.transpose();
+  // t's new column block, (A P_{S,·})ᵀ = P_{·,S} Aᵀ (P is symmetric), in the kernels.
+  thread_local std::vector<double> buffer;
+  buffer.assign(static_cast<size_t>(n * kBlock), 0.0);
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kBlock>> column(buffer.data(), n, kBlock);
+  planning_internal::SelectedDenseKernels().multiply_add(
+      n, s, kBlock, P.data() + kBlock * P.outerStride(), P.outerStride(), a.data(), s,
+      column.data(), n);
+  const Matrix6d variance = conditional + column.middleRows(kBlock, s).transpose() * a;
+  P.block(0, n, n, kBlock) = column;
+  P.block(n, 0, kBlock, n) = column.transpose();
   P.block<kBlock, kBlock>(n, n) = 0.5 * (variance + variance.transpose());
   prior_factor->block(0, s, s, kBlock).setZero();
   prior_factor->block(s, 0, kBlock, s) = b.transpose();
