@@ -1,5 +1,7 @@
 #include "oasis/factors/factor_information.h"
 
+#include <cmath>
+
 namespace oasis {
 namespace internal {
 
@@ -26,6 +28,9 @@ bool EvaluateWhitened(const PoseFactor& factor, const Pose3* const* poses,
 void FillBlocks(const Eigen::Matrix<double, PoseFactor::kMaxResidualDimension, 12>& jacobian,
                 int rows, int num_poses, double weight, FactorInformation* information) {
   information->num_poses = num_poses;
+  information->rows = rows;
+  information->root.setZero();
+  information->root.topRows(rows) = std::sqrt(weight) * jacobian.topRows(rows);
   for (int k = 0; k < num_poses; ++k) {
     for (int l = 0; l < num_poses; ++l) {
       information->blocks[k][l] = weight * jacobian.block(0, 6 * k, rows, 6).transpose() *

@@ -1,7 +1,6 @@
 #include "oasis/planning/edge_information.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -68,36 +67,32 @@ Status SetPrediction(const FactorInformation& odometry, EdgeStep* step) {
   return Status::Ok();
 }
 
-// V with Ω = V Vᵀ, from Ω's eigen-decomposition; directions Ω does not inform are left out.
-Eigen::MatrixXd SquareRoot(const Eigen::MatrixXd& information) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(information);
-  const Eigen::VectorXd& values = eigen.eigenvalues();  // ascending
-  const double floor = 1e-13 * std::max(values.maxCoeff(), 0.0);
-  int first = 0;
-  while (first < values.size() && !(values[first] > floor)) ++first;
-  const int rank = static_cast<int>(values.size()) - first;
-  return eigen.eigenvectors().rightCols(rank) *
-         values.tail(rank).cwiseSqrt().asDiagonal();
-}
-
 // V of Ω on [x_k, targets…] (EdgeStep) from the measurements on x_k alone and the
-// registrations, each on (target, x_k).
+// registrations, each on (target, x_k): the factors' own roots √w J side by side, so V Vᵀ =
+// Σ w JᵀJ = Ω with one column per residual row and no decomposition.
 Eigen::MatrixXd MeasurementRoot(const std::vector<FactorInformation>& on_pose,
                                 const std::vector<FactorInformation>& registrations) {
   const int size = kPoseTangentSize * (1 + static_cast<int>(registrations.size()));
-  Eigen::MatrixXd omega = Eigen::MatrixXd::Zero(size, size);
+  int columns = 0;
+  for (const FactorInformation& information : on_pose) columns += information.rows;
+  for (const FactorInformation& information : registrations) columns += information.rows;
+  Eigen::MatrixXd root = Eigen::MatrixXd::Zero(size, columns);
+  int column = 0;
   for (const FactorInformation& information : on_pose) {
-    omega.topLeftCorner<6, 6>() += information.blocks[0][0];
+    root.block(0, column, 6, information.rows) =
+        information.root.topLeftCorner(information.rows, 6).transpose();
+    column += information.rows;
   }
-  for (size_t j = 0; j < registrations.size(); ++j) {
-    const int at = kPoseTangentSize * (1 + static_cast<int>(j));
+  for (size_t j = 0; j < registrations.size(); ++j) {  // poses (target, x_k)
     const FactorInformation& information = registrations[j];
-    omega.block<6, 6>(at, at) += information.blocks[0][0];
-    omega.block<6, 6>(at, 0) += information.blocks[0][1];
-    omega.block<6, 6>(0, at) += information.blocks[1][0];
-    omega.topLeftCorner<6, 6>() += information.blocks[1][1];
+    const int at = kPoseTangentSize * (1 + static_cast<int>(j));
+    root.block(at, column, 6, information.rows) =
+        information.root.block(0, 0, information.rows, 6).transpose();
+    root.block(0, column, 6, information.rows) =
+        information.root.block(0, 6, information.rows, 6).transpose();
+    column += information.rows;
   }
-  return SquareRoot(omega);
+  return root;
 }
 
 }  // namespace

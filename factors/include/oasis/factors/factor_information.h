@@ -17,6 +17,10 @@ struct FactorInformation {
   int num_poses = 0;
   // ‖r_w‖² at the linearization point.
   double squared_residual = 0.0;
+  // √w J, the first `rows` rows (the residual's dimension), 6 columns per pose: blocks[k][l] =
+  // root_kᵀ root_l. A square root of the information with no decomposition.
+  Eigen::Matrix<double, PoseFactor::kMaxResidualDimension, 12> root;
+  int rows = 0;
 };
 
 // Evaluates `factor` at `poses` (factor.num_poses() of them). The weight is w(‖r_w‖²), so a

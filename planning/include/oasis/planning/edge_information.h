@@ -71,7 +71,7 @@ struct EdgeStep {
   Matrix6d transition;          // F
   Matrix6d process_covariance;  // Q
   std::vector<int> registration_targets;  // snapshot block indices, distinct
-  Eigen::MatrixXd measurement_root;       // V: 6(1 + targets) rows, rank(Ω) columns
+  Eigen::MatrixXd measurement_root;       // V: 6(1 + targets) rows, a column per residual row
 };
 
 struct EdgeInformation {
