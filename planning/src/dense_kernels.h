@@ -18,6 +18,9 @@ struct DenseKernels {
   // C (m × q, leading dimension ldc) += A (m × k, lda) · B (k × q, ldb).
   void (*multiply_add)(long m, long k, long q, const double* A, long lda, const double* B,
                        long ldb, double* C, long ldc);
+  // X (s × r, ldx) ← L⁻¹ X and ← L⁻ᵀ X, L (s × s, ldl) lower triangular with a nonzero diagonal.
+  void (*solve_lower)(long s, long r, const double* L, long ldl, double* X, long ldx);
+  void (*solve_lower_transposed)(long s, long r, const double* L, long ldl, double* X, long ldx);
   // X (m × q, ldx) ← X L⁻ᵀ, L (q × q, ldl) lower triangular with a nonzero diagonal.
   void (*solve_lower_transposed_right)(long m, long q, const double* L, long ldl, double* X,
                                        long ldx);

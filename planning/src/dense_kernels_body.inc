@@ -85,6 +85,35 @@ void MultiplyAdd(long m, long k, long q, const double* A, long lda, const double
   MultiplyAddStrided(m, k, q, A, lda, B, 1, ldb, 1.0, C, ldc);
 }
 
+// X (s × r) ← L⁻¹ X: row l is divided by L_ll, then the rows below lose L_il times it.
+void SolveLower(long s, long r, const double* L, long ldl, double* X, long ldx) {
+  for (long l = 0; l < s; ++l) {
+    const double inverse = 1.0 / L[l + l * ldl];
+    for (long c = 0; c < r; ++c) X[l + c * ldx] *= inverse;
+    MultiplyAddStrided(s - l - 1, 1, r, L + l + 1 + l * ldl, ldl, X + l, 0, ldx, -1.0, X + l + 1,
+                       ldx);
+  }
+}
+
+// X (s × r) ← L⁻ᵀ X, from the last row up: x_l = (x_l − Σ_{i>l} L_il x_i) / L_ll, each sum a
+// dot product down L's column l, four terms at a time.
+void SolveLowerTransposed(long s, long r, const double* L, long ldl, double* X, long ldx) {
+  for (long l = s; l-- > 0;) {
+    const double* column = L + l * ldl;
+    for (long c = 0; c < r; ++c) {
+      double* x = X + c * ldx;
+      Vector4 partial = Vector4{};
+      long i = l + 1;
+      for (; i + 4 <= s; i += 4) {
+        partial = OASIS_FUSED_MULTIPLY_ADD4(Load(column + i), Load(x + i), partial);
+      }
+      double sum = (partial[0] + partial[1]) + (partial[2] + partial[3]);
+      for (; i < s; ++i) sum = OASIS_FUSED_MULTIPLY_ADD(column[i], x[i], sum);
+      x[l] = (x[l] - sum) / column[l];
+    }
+  }
+}
+
 // Rows i … i + 4V − 1 of X L⁻ᵀ, column by column: (X_c − Σ_{l<c} (XL⁻ᵀ)_l L_cl) / L_cc, each
 // column accumulated in registers.
 template <int V>
@@ -164,7 +193,7 @@ void SubtractGram(long m, long q, const double* K, long ldk, double* P, long ldp
 }  // namespace
 
 extern const DenseKernels kKernels;
-const DenseKernels kKernels = {OASIS_KERNEL_NAME, &MultiplyAdd, &SolveLowerTransposedRight,
-                               &SubtractGram};
+const DenseKernels kKernels = {OASIS_KERNEL_NAME, &MultiplyAdd,        &SolveLower,
+                               &SolveLowerTransposed, &SolveLowerTransposedRight, &SubtractGram};
 
 }  // namespace oasis::planning_internal::OASIS_KERNEL_NAMESPACE

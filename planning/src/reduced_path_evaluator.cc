@@ -83,22 +83,15 @@ Status ReducedPathEvaluator::Augment(int keyframe, Eigen::Index n, ReducedPathSt
   Eigen::MatrixXd& P = state->covariance;
   const Eigen::Index s = n - kBlock;  // 6|S|: x_k's rows come first
   const auto L = prior_factor->topLeftCorner(s, s);
-  // b = L⁻¹ Σ_{S,t} and Aᵀ = L⁻ᵀ b, on a row-major panel of 6 columns: each step of the two
-  // substitutions is a contiguous column of L against whole rows of the panel.
-  Eigen::Matrix<double, Eigen::Dynamic, kBlock, Eigen::RowMajor> panel(s, kBlock);
+  // b = L⁻¹ Σ_{S,t} and Aᵀ = L⁻ᵀ b, by substitution in the kernels.
+  const planning_internal::DenseKernels& kernels = planning_internal::SelectedDenseKernels();
+  Eigen::Matrix<double, Eigen::Dynamic, kBlock> b(s, kBlock);
   for (Eigen::Index k = 0; k < s / kBlock; ++k) {
-    panel.middleRows<kBlock>(kBlock * k) = cache_->Block(state->keyframes[k], keyframe);
+    b.middleRows<kBlock>(kBlock * k) = cache_->Block(state->keyframes[k], keyframe);
   }
-  for (Eigen::Index l = 0; l < s; ++l) {  // forward: rows below l lose L_il b_l
-    panel.row(l) /= L(l, l);
-    panel.bottomRows(s - l - 1).noalias() -= L.col(l).tail(s - l - 1) * panel.row(l);
-  }
-  const Eigen::Matrix<double, Eigen::Dynamic, kBlock> b = panel;
-  for (Eigen::Index l = s; l-- > 0;) {  // backward with Lᵀ: row l loses Σ_{i>l} L_il a_i
-    panel.row(l) -= L.col(l).tail(s - l - 1).transpose() * panel.bottomRows(s - l - 1);
-    panel.row(l) /= L(l, l);
-  }
-  const Eigen::Matrix<double, Eigen::Dynamic, kBlock> a = panel;  // Aᵀ
+  kernels.solve_lower(s, kBlock, L.data(), L.outerStride(), b.data(), s);
+  Eigen::Matrix<double, Eigen::Dynamic, kBlock> a = b;  // Aᵀ
+  kernels.solve_lower_transposed(s, kBlock, L.data(), L.outerStride(), a.data(), s);
   const Matrix6d conditional = cache_->Block(keyframe, keyframe) - b.transpose() * b;
   const Eigen::LLT<Matrix6d> conditional_factor(conditional);
   if (conditional_factor.info() != Eigen::Success) {
@@ -110,9 +103,8 @@ Status ReducedPathEvaluator::Augment(int keyframe, Eigen::Index n, ReducedPathSt
   thread_local std::vector<double> buffer;
   buffer.assign(static_cast<size_t>(n * kBlock), 0.0);
   Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kBlock>> column(buffer.data(), n, kBlock);
-  planning_internal::SelectedDenseKernels().multiply_add(
-      n, s, kBlock, P.data() + kBlock * P.outerStride(), P.outerStride(), a.data(), s,
-      column.data(), n);
+  kernels.multiply_add(n, s, kBlock, P.data() + kBlock * P.outerStride(), P.outerStride(),
+                       a.data(), s, column.data(), n);
   const Matrix6d variance = conditional + column.middleRows(kBlock, s).transpose() * a;
   P.block(0, n, n, kBlock) = column;
   P.block(n, 0, kBlock, n) = column.transpose();

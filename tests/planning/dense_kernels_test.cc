@@ -72,6 +72,32 @@ TEST(DenseKernelsTest, SolveLowerTransposedRightEqualsEigensTriangularSolve) {
   }
 }
 
+TEST(DenseKernelsTest, SolveLowerAndItsTransposeEqualEigensTriangularSolves) {
+  for (const DenseKernels* kernels : Builds()) {
+    for (long s : {1, 3, 6, 7, 12, 31}) {
+      for (long r : {1, 6}) {
+        const Eigen::MatrixXd S = Eigen::MatrixXd::Random(s, s);
+        const Eigen::MatrixXd spd = S * S.transpose() + Eigen::MatrixXd::Identity(s, s);
+        const Eigen::LLT<Eigen::MatrixXd> llt(spd);
+        const Eigen::MatrixXd L = llt.matrixLLT();  // lower triangle L, upper the input's
+        const Eigen::MatrixXd X = Padded(s, r, 7);
+        const Eigen::MatrixXd forward = llt.matrixL().solve(X.topRows(s));
+        const Eigen::MatrixXd backward = llt.matrixU().solve(X.topRows(s));  // U = Lᵀ
+        Eigen::MatrixXd solved = X;
+        kernels->solve_lower(s, r, L.data(), s, solved.data(), solved.rows());
+        EXPECT_LT((solved.topRows(s) - forward).cwiseAbs().maxCoeff(), 1e-12)
+            << kernels->name << " s " << s << " r " << r;
+        EXPECT_EQ(solved.bottomRows(kPadding), X.bottomRows(kPadding)) << kernels->name;
+        solved = X;
+        kernels->solve_lower_transposed(s, r, L.data(), s, solved.data(), solved.rows());
+        EXPECT_LT((solved.topRows(s) - backward).cwiseAbs().maxCoeff(), 1e-12)
+            << kernels->name << " s " << s << " r " << r;
+        EXPECT_EQ(solved.bottomRows(kPadding), X.bottomRows(kPadding)) << kernels->name;
+      }
+    }
+  }
+}
+
 TEST(DenseKernelsTest, SubtractGramEqualsEigensAndLeavesPExactlySymmetric) {
   for (const DenseKernels* kernels : Builds()) {
     for (long m : {1, 2, 6, 7, 12, 18, 30, 57}) {
