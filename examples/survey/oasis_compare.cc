@@ -38,6 +38,10 @@ DEFINE_string(seeds, "1,2,3", "comma-separated seeds");
 DEFINE_string(strategies, "open-loop,det,pdn,proposed", "comma-separated strategies to run");
 DEFINE_string(out, "", "write compare.json, the comparison picture and every run's files here");
 DEFINE_int32(jobs, 0, "runs in parallel (0: one per core)");
+DEFINE_int32(iterations, -1, "RRG iterations per planning event at most (default: the scenario's)");
+DEFINE_double(budget_ms, -1.0,
+              "time cap per planning event, ms (default: the scenario's; 0: none, so the "
+              "iterations alone bound an event and the comparison is the same on every machine)");
 
 namespace {
 
@@ -88,6 +92,8 @@ int main(int argc, char** argv) {
 
   auto scenario = ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
   if (!scenario.ok()) return Fail(1, scenario.status());
+  if (FLAGS_iterations >= 0) scenario->iterations = FLAGS_iterations;
+  if (FLAGS_budget_ms >= 0.0) scenario->budget_ms = FLAGS_budget_ms;
   if (auto valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
   std::vector<Strategy> strategies;
   for (const std::string& name : oasis::SplitCommaList(FLAGS_strategies)) {
@@ -154,34 +160,45 @@ int main(int argc, char** argv) {
   oasis::JsonWriter json;
   json.BeginObject().Key("scenario").String(scenario->name).Key("threshold_m_rad").Double(scenario->threshold);
   json.Key("imagery").String(imagery->description);
+  json.Key("iterations").Int(scenario->iterations).Key("budget_ms").Double(scenario->budget_ms);
   json.Key("seeds").BeginArray();
   for (unsigned seed : seeds) json.Int(seed);
   json.EndArray().Key("strategies").BeginObject();
-  std::printf("\n%s (U_upper = %.3g m-rad), medians over seeds %s\n", scenario->name.c_str(), scenario->threshold,
-              FLAGS_seeds.c_str());
-  std::printf("%-10s %10s %10s %10s %10s %8s %8s %12s\n", "strategy", "path (m)", "mean U/Uu", "max U/Uu",
-              "final U/Uu", "loops", "revisits", "pred. U err");
+  const std::string cap = scenario->budget_ms > 0.0
+                              ? "capped at " + std::to_string(std::lround(scenario->budget_ms)) + " ms"
+                              : "no time cap";
+  std::printf("\n%s (U_upper = %.3g m-rad), medians over seeds %s; planning events: at most %d "
+              "iterations, %s\n",
+              scenario->name.c_str(), scenario->threshold, FLAGS_seeds.c_str(), scenario->iterations,
+              cap.c_str());
+  std::printf("%-10s %10s %10s %10s %10s %8s %8s %12s %8s\n", "strategy", "path (m)", "mean U/Uu",
+              "max U/Uu", "final U/Uu", "loops", "revisits", "pred. U err", "wall s");
   std::vector<const SurveyResult*> first_runs;
   for (Strategy strategy : strategies) {
     std::vector<SurveySummary> summaries;
     std::vector<double> prediction_errors;
+    std::vector<double> wall_seconds;
     const SurveyResult* first = nullptr;
     for (const Run& run : runs) {
       if (run.strategy != strategy) continue;
       summaries.push_back(run.result->Summarize());
       prediction_errors.push_back(ComputePredictionErrors(*run.result).median_uncertainty_relative_error);
+      wall_seconds.push_back(run.result->wall_seconds);
       if (first == nullptr) first = &*run.result;  // runs are in seed order: the first seed's
     }
     first_runs.push_back(first);
     const SurveySummary median = MedianSummary(summaries);
     const double prediction = Median(prediction_errors);  // NaN without resolved events
-    std::printf("%-10s %10.1f %10.2f %10.2f %10.2f %8d %8d %12s\n", ToString(strategy), median.path_length_m,
-                median.exploration_mean_uncertainty_fraction, median.exploration_max_uncertainty_fraction,
-                median.final_uncertainty_fraction, median.loop_closures, median.revisits,
-                std::isfinite(prediction) ? std::to_string(prediction).substr(0, 5).c_str() : "-");
+    const double wall = Median(wall_seconds);  // one run's, while the others shared the machine
+    std::printf("%-10s %10.1f %10.2f %10.2f %10.2f %8d %8d %12s %8.1f\n", ToString(strategy),
+                median.path_length_m, median.exploration_mean_uncertainty_fraction,
+                median.exploration_max_uncertainty_fraction, median.final_uncertainty_fraction,
+                median.loop_closures, median.revisits,
+                std::isfinite(prediction) ? std::to_string(prediction).substr(0, 5).c_str() : "-", wall);
     json.Key(ToString(strategy)).BeginObject().Key("median").BeginObject();
     WriteSummaryFields(median, &json);
     json.Key("median_uncertainty_relative_error").Double(prediction);
+    json.Key("wall_seconds").Double(wall);
     json.EndObject().Key("runs").BeginArray();
     for (const Run& run : runs) {
       if (run.strategy != strategy) continue;

@@ -43,6 +43,9 @@ TEST(OasisSurveyTest, RefusesUnknownScenarioAndStrategy) {
   run = testing::RunProgram("oasis_compare", "--seeds=1,x");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.output.find("'x'"), std::string::npos) << run.output;
+  run = testing::RunProgram("oasis_compare", "--iterations=0");  // the scenario's own check
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("iterations"), std::string::npos) << run.output;
 }
 
 TEST(OasisSurveyTest, CompareWritesEveryStrategysMedians) {
@@ -52,10 +55,14 @@ TEST(OasisSurveyTest, CompareWritesEveryStrategysMedians) {
       "threshold = 2e-5\n");
   const std::string out = testing::ScratchFile("oasis_survey_test_", "compare");
   std::filesystem::remove_all(out);
-  const ProgramRun run =
-      testing::RunProgram("oasis_compare", "--scenario_file=" + file + " --seeds=1,2 --jobs=2 --out=" + out);
+  const ProgramRun run = testing::RunProgram(
+      "oasis_compare", "--scenario_file=" + file + " --seeds=1,2 --jobs=2 --iterations=4 --out=" + out);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string json = testing::ReadFile(out + "/compare.json");
+  // --iterations overrides the file's 3; its budget_ms = 0 stays.
+  EXPECT_NE(json.find("\"iterations\": 4, \"budget_ms\": 0"), std::string::npos) << json.substr(0, 400);
+  EXPECT_NE(run.output.find("at most 4 iterations, no time cap"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("wall s"), std::string::npos) << run.output;
   for (const char* strategy : {"\"open-loop\"", "\"det\"", "\"pdn\"", "\"proposed\""}) {
     EXPECT_NE(json.find(strategy), std::string::npos) << strategy;
   }
