@@ -15,6 +15,9 @@ if(TARGET oasis::survey)
   oasis_add_program(bench_planning_event
     SOURCES planning/bench_planning_event.cc
     DEPS oasis::survey oasis::examples_common gflags glog::glog)
+  oasis_add_program(bench_stale_linearization
+    SOURCES planning/bench_stale_linearization.cc
+    DEPS oasis::survey oasis::core oasis::examples_common gflags glog::glog)
   oasis_add_program(bench_false_registrations
     SOURCES survey/bench_false_registrations.cc
     DEPS oasis::survey oasis::examples_common gflags glog::glog)

@@ -33,6 +33,44 @@ TEST(BenchCandidateEvalTest, RefusesASizeThatIsNotWholeTracklinePairs) {
   EXPECT_NE(run.output.find("'150'"), std::string::npos) << run.output;
 }
 
+// A chain of relative poses: an event's new vertices do not move the old ones, so a factor carried
+// from the last event would be exact. With loop closures it is not, though close.
+TEST(BenchStaleLinearizationTest, ExactOnAChainAndCloseWithLoopClosures) {
+  std::string chain;
+  for (int i = 0; i < 40; ++i) {
+    chain += "VERTEX_SE3:QUAT " + std::to_string(i) + " " + std::to_string(0.5 * i) +
+             " 0 -5 0 0 0 1\n";
+  }
+  const std::string information = " 100 0 0 0 0 0 100 0 0 0 0 100 0 0 0 400 0 0 400 0 400\n";
+  for (int i = 0; i + 1 < 40; ++i) {
+    chain += "EDGE_SE3:QUAT " + std::to_string(i) + " " + std::to_string(i + 1) +
+             " 0.5 0.01 0 0 0 0.01 0.99995" + information;
+  }
+  const std::string file = testing::WriteScratchFile("bench_planning_test_", "chain.g2o", chain);
+  const std::string json = testing::ScratchFile("bench_planning_test_", "stale_chain.json");
+  ProgramRun run = testing::RunProgram(
+      "bench_stale_linearization", "--graph=" + file + " --first=10 --step=10 --json=" + json);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::string table = testing::ReadFile(json);
+  EXPECT_LE(testing::JsonNumber(table, "largest_current_uncertainty_relative_error"), 1e-9) << table;
+
+  const std::string survey = testing::ScratchFile("bench_planning_test_", "stale_survey.json");
+  run = testing::RunProgram("bench_stale_linearization",
+                            "--poses=240 --first=80 --step=40 --json=" + survey);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  table = testing::ReadFile(survey);
+  EXPECT_GT(testing::JsonNumber(table, "largest_shift_m"), 0.0) << table;
+  const double error = testing::JsonNumber(table, "largest_current_uncertainty_relative_error");
+  EXPECT_GT(error, 0.0) << table;
+  EXPECT_LT(error, 0.01) << table;
+}
+
+TEST(BenchStaleLinearizationTest, RefusesAFirstEventOutOfRange) {
+  const ProgramRun run = testing::RunProgram("bench_stale_linearization", "--poses=100 --first=1");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("--first must be in [2, 100]"), std::string::npos) << run.output;
+}
+
 TEST(BenchPlanningEventTest, PrintsEveryPlanningEvent) {
   const std::string scenario = testing::WriteScratchFile(
       "bench_planning_test_", "tiny.scenario",
