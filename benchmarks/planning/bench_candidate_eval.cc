@@ -244,7 +244,8 @@ struct Row {
   double virtual_poses = 0.0;           // per candidate, mean
   double expected_registrations = 0.0;  // Σ P_L per candidate, mean
   double keyframes_in_state = 0.0;      // |T| + 1 per candidate, mean
-  double state_bytes = 0.0;             // per candidate, mean
+  double state_bytes = 0.0;             // per candidate, mean (a prior factor shared with the
+                                        // parent counted in full)
   double factorization_seconds = 0.0;   // the snapshot's, once per event
   double prepare_seconds = 0.0;         // the keyframes' prior covariances, once per event
   int cached_keyframes = 0;

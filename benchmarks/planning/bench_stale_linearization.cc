@@ -182,14 +182,18 @@ int Main() {
     for (const EventError& e : events) {
       json.BeginObject()
           .Key("vertices").Int(e.vertices)
-          .Key("largest_shift_m").Double(e.largest_shift_m)
+          .Key("event_largest_shift_m").Double(e.largest_shift_m)
           .Key("current_uncertainty_relative_error").Double(e.current_u_error)
-          .Key("largest_marginal_relative_error").Double(e.largest_marginal_error)
+          .Key("event_largest_marginal_relative_error").Double(e.largest_marginal_error)
           .EndObject();
     }
     json.EndArray()
+        .Key("median_largest_shift_m").Double(Median(shifts))
+        .Key("largest_shift_m").Double(largest(shifts))
         .Key("median_current_uncertainty_relative_error").Double(Median(u_errors))
         .Key("largest_current_uncertainty_relative_error").Double(largest(u_errors))
+        .Key("median_largest_marginal_relative_error").Double(Median(marginal_errors))
+        .Key("largest_marginal_relative_error").Double(largest(marginal_errors))
         .EndObject();
     const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
     if (!written.ok()) return Fail(written);

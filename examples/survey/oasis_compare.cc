@@ -26,6 +26,7 @@
 #include "oasis/core/atomic_file.h"
 #include "oasis/examples/json_writer.h"
 #include "oasis/examples/flag_lists.h"
+#include "oasis/planning/reduced_path_evaluator.h"
 #include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
@@ -41,7 +42,8 @@ DEFINE_int32(jobs, 0, "runs in parallel (0: one per core)");
 DEFINE_int32(iterations, -1, "RRG iterations per planning event at most (default: the scenario's)");
 DEFINE_double(budget_ms, -1.0,
               "time cap per planning event, ms (default: the scenario's; 0: none, so the "
-              "iterations alone bound an event and the comparison is the same on every machine)");
+              "iterations alone bound an event and the comparison is the same on every machine "
+              "that runs the same build of the evaluator's kernels)");
 
 namespace {
 
@@ -161,6 +163,7 @@ int main(int argc, char** argv) {
   json.BeginObject().Key("scenario").String(scenario->name).Key("threshold_m_rad").Double(scenario->threshold);
   json.Key("imagery").String(imagery->description);
   json.Key("iterations").Int(scenario->iterations).Key("budget_ms").Double(scenario->budget_ms);
+  json.Key("evaluator_kernels").String(oasis::ReducedPathEvaluator::KernelName());
   json.Key("seeds").BeginArray();
   for (unsigned seed : seeds) json.Int(seed);
   json.EndArray().Key("strategies").BeginObject();
@@ -168,9 +171,9 @@ int main(int argc, char** argv) {
                               ? "capped at " + std::to_string(std::lround(scenario->budget_ms)) + " ms"
                               : "no time cap";
   std::printf("\n%s (U_upper = %.3g m-rad), medians over seeds %s; planning events: at most %d "
-              "iterations, %s\n",
+              "iterations, %s (evaluator kernels: %s)\n",
               scenario->name.c_str(), scenario->threshold, FLAGS_seeds.c_str(), scenario->iterations,
-              cap.c_str());
+              cap.c_str(), oasis::ReducedPathEvaluator::KernelName());
   std::printf("%-10s %10s %10s %10s %10s %8s %8s %12s %8s\n", "strategy", "path (m)", "mean U/Uu",
               "max U/Uu", "final U/Uu", "loops", "revisits", "pred. U err", "wall s");
   std::vector<const SurveyResult*> first_runs;

@@ -29,8 +29,9 @@ void FillBlocks(const Eigen::Matrix<double, PoseFactor::kMaxResidualDimension, 1
                 int rows, int num_poses, double weight, FactorInformation* information) {
   information->num_poses = num_poses;
   information->rows = rows;
-  information->root.setZero();
-  information->root.topRows(rows) = std::sqrt(weight) * jacobian.topRows(rows);
+  information->root.setZero();  // the rows and the poses the factor does not have stay zero
+  information->root.topLeftCorner(rows, 6 * num_poses) =
+      std::sqrt(weight) * jacobian.topLeftCorner(rows, 6 * num_poses);
   for (int k = 0; k < num_poses; ++k) {
     for (int l = 0; l < num_poses; ++l) {
       information->blocks[k][l] = weight * jacobian.block(0, 6 * k, rows, 6).transpose() *

@@ -155,17 +155,23 @@ void MirrorLowerTriangle(long m, double* P, long ldp) {
     for (long bi = bj + 1; bi < blocks; ++bi) {
       // Lower block rows 4bi…, columns 4bj… into upper block rows 4bj…, columns 4bi…
       const double* from = P + 4 * bi + 4 * bj * ldp;
+      double* to = P + 4 * bj + 4 * bi * ldp;
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 12)  // __builtin_shufflevector
       const Vector4 a0 = Load(from), a1 = Load(from + ldp), a2 = Load(from + 2 * ldp),
                     a3 = Load(from + 3 * ldp);
       const Vector4 t0 = __builtin_shufflevector(a0, a1, 0, 4, 2, 6);
       const Vector4 t1 = __builtin_shufflevector(a0, a1, 1, 5, 3, 7);
       const Vector4 t2 = __builtin_shufflevector(a2, a3, 0, 4, 2, 6);
       const Vector4 t3 = __builtin_shufflevector(a2, a3, 1, 5, 3, 7);
-      double* to = P + 4 * bj + 4 * bi * ldp;
       Store(to, __builtin_shufflevector(t0, t2, 0, 1, 4, 5));
       Store(to + ldp, __builtin_shufflevector(t1, t3, 0, 1, 4, 5));
       Store(to + 2 * ldp, __builtin_shufflevector(t0, t2, 2, 3, 6, 7));
       Store(to + 3 * ldp, __builtin_shufflevector(t1, t3, 2, 3, 6, 7));
+#else
+      for (long c = 0; c < 4; ++c) {
+        for (long r = 0; r < 4; ++r) to[r + c * ldp] = from[c + r * ldp];
+      }
+#endif
     }
     for (long column = 4 * bj + 1; column < 4 * bj + 4; ++column) {  // inside the diagonal block
       for (long row = 4 * bj; row < column; ++row) P[row + column * ldp] = P[column + row * ldp];

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace oasis {
 
@@ -26,6 +27,15 @@ StatusOr<HorizonUtility> HorizonUtility::Create(const PlanningProblem& problem, 
   OASIS_ASSIGN_OR_RETURN(EdgeInformation edge,
                          ComputeEdgeWithoutRegistrations(last, end, problem.odometry_step_length,
                                                          problem));
+  // MeanUncertainty keeps V in fixed-capacity storage of 6 columns (one per residual row: depth
+  // and attitude give 3).
+  for (const EdgeStep& step : edge.steps) {
+    if (step.measurement_root.cols() > kPoseTangentSize) {
+      return InvalidArgumentError("horizon: the measurements on a pose have " +
+                                  std::to_string(step.measurement_root.cols()) +
+                                  " residual rows, at most 6 are supported");
+    }
+  }
   return HorizonUtility(std::move(edge), criterion);
 }
 
@@ -35,7 +45,8 @@ StatusOr<double> HorizonUtility::MeanUncertainty(const Matrix6d& terminal) const
   for (const EdgeStep& step : edge_.steps) {
     covariance = step.transition * covariance * step.transition.transpose() +
                  step.process_covariance;
-    // V has 6 rows (x_k alone, no registrations) and at most 6 columns: no heap in this loop.
+    // V has 6 rows (x_k alone, no registrations) and at most 6 columns (checked by Create): no
+    // heap in this loop.
     using Root = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
     using Inner = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
     const Root V = step.measurement_root;

@@ -145,7 +145,8 @@ Status ReducedPathEvaluator::Update(const EdgeStep& step, const ReducedPathState
   }
   inner.setIdentity();
   for (const auto& [state_row, v_row] : poses) {  // inner dimension 6: no blocked product
-    inner.noalias() += V.middleRows<kBlock>(v_row).transpose().lazyProduct(G.middleRows<kBlock>(state_row));
+    inner.noalias() +=
+        V.middleRows<kBlock>(v_row).transpose().lazyProduct(G.middleRows<kBlock>(state_row));
   }
   const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> factor(inner);  // in place, in the buffer
   if (factor.info() != Eigen::Success) {
@@ -194,7 +195,9 @@ StatusOr<std::shared_ptr<const ReducedPathState>> ReducedPathEvaluator::Extend(
   } else {
     next->covariance.block(kBlock, kBlock, s, s) = state.covariance;
   }
-  Eigen::MatrixXd grown_factor;  // the parent's factor and the entering keyframes' rows
+  // The parent's factor and the entering keyframes' rows; while keyframes enter it is built here
+  // (Augment) and next->prior_factor is set at the end.
+  Eigen::MatrixXd grown_factor;
   if (entering.empty()) {
     next->prior_factor = state.prior_factor;
   } else {

@@ -33,8 +33,9 @@ TEST(BenchCandidateEvalTest, RefusesASizeThatIsNotWholeTracklinePairs) {
   EXPECT_NE(run.output.find("'150'"), std::string::npos) << run.output;
 }
 
-// A chain of relative poses: an event's new vertices do not move the old ones, so a factor carried
-// from the last event would be exact. With loop closures it is not, though close.
+// A chain of relative poses: an event's new vertices do not move the old ones (the program must
+// see that), so a factor carried from the last event would be exact. With loop closures the old
+// vertices move and it is not, though close.
 TEST(BenchStaleLinearizationTest, ExactOnAChainAndCloseWithLoopClosures) {
   std::string chain;
   for (int i = 0; i < 40; ++i) {
@@ -52,14 +53,18 @@ TEST(BenchStaleLinearizationTest, ExactOnAChainAndCloseWithLoopClosures) {
       "bench_stale_linearization", "--graph=" + file + " --first=10 --step=10 --json=" + json);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::string table = testing::ReadFile(json);
-  EXPECT_LE(testing::JsonNumber(table, "largest_current_uncertainty_relative_error"), 1e-9) << table;
+  // (Up to the optimizer's tolerance: re-optimizing moves the old vertices by well under 1e-6 m.)
+  EXPECT_LE(testing::JsonNumber(table, "largest_shift_m"), 1e-6) << table;
+  EXPECT_LE(testing::JsonNumber(table, "largest_current_uncertainty_relative_error"), 1e-7) << table;
+  EXPECT_LE(testing::JsonNumber(table, "largest_marginal_relative_error"), 1e-7) << table;
 
   const std::string survey = testing::ScratchFile("bench_planning_test_", "stale_survey.json");
   run = testing::RunProgram("bench_stale_linearization",
                             "--poses=240 --first=80 --step=40 --json=" + survey);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   table = testing::ReadFile(survey);
-  EXPECT_GT(testing::JsonNumber(table, "largest_shift_m"), 0.0) << table;
+  EXPECT_GT(testing::JsonNumber(table, "largest_shift_m"), 1e-3) << table;
+  EXPECT_GT(testing::JsonNumber(table, "largest_marginal_relative_error"), 0.0) << table;
   const double error = testing::JsonNumber(table, "largest_current_uncertainty_relative_error");
   EXPECT_GT(error, 0.0) << table;
   EXPECT_LT(error, 0.01) << table;

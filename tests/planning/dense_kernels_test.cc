@@ -7,6 +7,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,13 @@ Eigen::MatrixXd Padded(long rows, long cols, unsigned seed) {
 }
 
 TEST(DenseKernelsTest, TheAvx2BuildIsChosenWhereTheProcessorHasIt) {
+#if defined(__x86_64__)
+  // The build compiles it on x86-64 (planning/CMakeLists.txt): a processor with AVX2 and FMA
+  // must get it, so a build that silently left it out fails here.
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    ASSERT_NE(Avx2DenseKernels(), nullptr);
+  }
+#endif
   const std::string selected = SelectedDenseKernels().name;
   EXPECT_EQ(selected, Avx2DenseKernels() != nullptr ? "avx2+fma" : "baseline");
 }
@@ -36,15 +44,16 @@ TEST(DenseKernelsTest, MultiplyAddEqualsEigensProduct) {
   for (const DenseKernels* kernels : Builds()) {
     for (long m : {1, 3, 4, 7, 8, 13, 30}) {
       for (long q : {1, 2, 3, 4, 5, 9}) {
-        const long k = 6;
+        for (long k : {1, 6, 17}) {
         const Eigen::MatrixXd A = Padded(m, k, 1), B = Padded(k, q, 2);
         Eigen::MatrixXd C = Padded(m, q, 3);
         const Eigen::MatrixXd expected_padding = C.bottomRows(kPadding);
         const Eigen::MatrixXd expected = C.topRows(m) + A.topRows(m) * B.topRows(k);
         kernels->multiply_add(m, k, q, A.data(), A.rows(), B.data(), B.rows(), C.data(), C.rows());
-        EXPECT_LT((C.topRows(m) - expected).cwiseAbs().maxCoeff(), 1e-14)
-            << kernels->name << " m " << m << " q " << q;
+        EXPECT_LT((C.topRows(m) - expected).cwiseAbs().maxCoeff(), 1e-13)
+            << kernels->name << " m " << m << " k " << k << " q " << q;
         EXPECT_EQ(C.bottomRows(kPadding), expected_padding) << kernels->name;
+        }
       }
     }
   }
@@ -79,17 +88,20 @@ TEST(DenseKernelsTest, SolveLowerAndItsTransposeEqualEigensTriangularSolves) {
         const Eigen::MatrixXd S = Eigen::MatrixXd::Random(s, s);
         const Eigen::MatrixXd spd = S * S.transpose() + Eigen::MatrixXd::Identity(s, s);
         const Eigen::LLT<Eigen::MatrixXd> llt(spd);
-        const Eigen::MatrixXd L = llt.matrixLLT();  // lower triangle L, upper the input's
+        // L in the top rows of a taller matrix (leading dimension s + kPadding), as Augment
+        // passes its growing prior factor; lower triangle L, upper the input's.
+        Eigen::MatrixXd L = Eigen::MatrixXd::Constant(s + kPadding, s, 9.0);
+        L.topRows(s) = llt.matrixLLT();
         const Eigen::MatrixXd X = Padded(s, r, 7);
         const Eigen::MatrixXd forward = llt.matrixL().solve(X.topRows(s));
         const Eigen::MatrixXd backward = llt.matrixU().solve(X.topRows(s));  // U = Lᵀ
         Eigen::MatrixXd solved = X;
-        kernels->solve_lower(s, r, L.data(), s, solved.data(), solved.rows());
+        kernels->solve_lower(s, r, L.data(), L.rows(), solved.data(), solved.rows());
         EXPECT_LT((solved.topRows(s) - forward).cwiseAbs().maxCoeff(), 1e-12)
             << kernels->name << " s " << s << " r " << r;
         EXPECT_EQ(solved.bottomRows(kPadding), X.bottomRows(kPadding)) << kernels->name;
         solved = X;
-        kernels->solve_lower_transposed(s, r, L.data(), s, solved.data(), solved.rows());
+        kernels->solve_lower_transposed(s, r, L.data(), L.rows(), solved.data(), solved.rows());
         EXPECT_LT((solved.topRows(s) - backward).cwiseAbs().maxCoeff(), 1e-12)
             << kernels->name << " s " << s << " r " << r;
         EXPECT_EQ(solved.bottomRows(kPadding), X.bottomRows(kPadding)) << kernels->name;

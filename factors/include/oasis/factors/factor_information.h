@@ -17,8 +17,9 @@ struct FactorInformation {
   int num_poses = 0;
   // ‖r_w‖² at the linearization point.
   double squared_residual = 0.0;
-  // √w J, the first `rows` rows (the residual's dimension), 6 columns per pose: blocks[k][l] =
-  // root_kᵀ root_l. A square root of the information with no decomposition.
+  // √w J in its first `rows` rows (the residual's dimension) and 6 columns per pose, zero
+  // elsewhere: blocks[k][l] = root_kᵀ root_l (to roundoff). A square root of the information
+  // with no decomposition.
   Eigen::Matrix<double, PoseFactor::kMaxResidualDimension, 12> root;
   int rows = 0;
 };
