@@ -18,6 +18,29 @@ int RowOf(const ReducedPathState& state, int keyframe) {
   return kBlock * (static_cast<int>(it - state.keyframes.begin()) + (state.has_virtual ? 1 : 0));
 }
 
+// A new pose's column block of P, P_{rows, cols} B, with rows `first` … `first + m − 1` and the
+// k columns from `column` of P (B is k × 6, leading dimension ldb), computed in the kernels into
+// a buffer reused across calls (valid until the next one). P is symmetric, so its transpose is
+// the block of rows Bᵀ P_{cols, rows}.
+Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kBlock>> ColumnBlock(
+    const Eigen::Ref<Eigen::MatrixXd>& P, Eigen::Index first, Eigen::Index m, Eigen::Index column,
+    Eigen::Index k, const double* B, Eigen::Index ldb) {
+  thread_local std::vector<double> buffer;
+  buffer.assign(static_cast<size_t>(m * kBlock), 0.0);
+  planning_internal::SelectedDenseKernels().multiply_add(
+      m, k, kBlock, P.data() + first + column * P.outerStride(), P.outerStride(), B, ldb,
+      buffer.data(), m);
+  return Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kBlock>>(buffer.data(), m, kBlock);
+}
+
+// Writes `block` (m × 6) at rows `row`…, columns `column`… of P and its transpose at the mirror.
+template <typename Block>
+void SetSymmetricPair(Eigen::Index row, Eigen::Index column, const Block& block,
+                      Eigen::Ref<Eigen::MatrixXd> P) {
+  P.block(row, column, block.rows(), kBlock) = block;
+  P.block(column, row, kBlock, block.rows()) = block.transpose();
+}
+
 }  // namespace
 
 StatusOr<ReducedPathEvaluator> ReducedPathEvaluator::Create(const CovarianceRecovery* covariance,
@@ -60,18 +83,13 @@ void ReducedPathEvaluator::Predict(const EdgeStep& step, bool from_current,
   const Eigen::Index n = P.rows();
   const Eigen::Index first = from_current ? kBlock : 0;  // the columns x_k's rows get
   const Eigen::Index m = n - first;
-  // x_k's new column block, (F P_{x,·})ᵀ = P_{·,x} Fᵀ over rows first … n − 1 (P is symmetric).
-  thread_local std::vector<double> buffer;
-  buffer.assign(static_cast<size_t>(m * kBlock), 0.0);
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kBlock>> column(buffer.data(), m, kBlock);
+  // x_k's new column block, (F P_{x,·})ᵀ = P_{·,x} Fᵀ over rows first … n − 1.
   const Matrix6d transition_transpose = step.transition.transpose();
-  planning_internal::SelectedDenseKernels().multiply_add(
-      m, kBlock, kBlock, P.data() + first + first * P.outerStride(), P.outerStride(),
-      transition_transpose.data(), kBlock, column.data(), m);
+  const auto column =
+      ColumnBlock(P, first, m, first, kBlock, transition_transpose.data(), kBlock);
   const Matrix6d variance =
       step.transition * column.topRows<kBlock>() + step.process_covariance;  // F Σ Fᵀ + Q
-  P.block(first, 0, m, kBlock) = column;
-  P.block(0, first, kBlock, m) = column.transpose();
+  SetSymmetricPair(first, 0, column, P);
   P.topLeftCorner<kBlock, kBlock>() = 0.5 * (variance + variance.transpose());
 }
 
@@ -99,15 +117,10 @@ Status ReducedPathEvaluator::Augment(int keyframe, Eigen::Index n, ReducedPathSt
         "the prior joint covariance of the path's keyframes is singular at node " +
         std::to_string(covariance_->snapshot()->node_id(keyframe)));
   }
-  // t's new column block, (A P_{S,·})ᵀ = P_{·,S} Aᵀ (P is symmetric), in the kernels.
-  thread_local std::vector<double> buffer;
-  buffer.assign(static_cast<size_t>(n * kBlock), 0.0);
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kBlock>> column(buffer.data(), n, kBlock);
-  kernels.multiply_add(n, s, kBlock, P.data() + kBlock * P.outerStride(), P.outerStride(),
-                       a.data(), s, column.data(), n);
+  // t's new column block, (A P_{S,·})ᵀ = P_{·,S} Aᵀ over rows 0 … n − 1.
+  const auto column = ColumnBlock(P, 0, n, kBlock, s, a.data(), s);
   const Matrix6d variance = conditional + column.middleRows(kBlock, s).transpose() * a;
-  P.block(0, n, n, kBlock) = column;
-  P.block(n, 0, kBlock, n) = column.transpose();
+  SetSymmetricPair(0, n, column, P);
   P.block<kBlock, kBlock>(n, n) = 0.5 * (variance + variance.transpose());
   prior_factor->block(0, s, s, kBlock).setZero();
   prior_factor->block(s, 0, kBlock, s) = b.transpose();
