@@ -18,8 +18,10 @@ struct LinkSlot {
   double probability;
 };
 
-// U of one outcome, and Ū_H after it when there is a horizon: the edges with links get their
-// outcome re-assembled, the others are used as they are.
+// U of one outcome, and Ū_H after it when there is a horizon. `edges` is the path's edges, then
+// (when the horizon expects registrations, whose outcomes are sampled with the path's) the
+// horizon's steps; the edges with links get their outcome re-assembled, the others are used as
+// they are.
 struct OutcomeScores {
   double uncertainty = 0.0;
   double horizon = 0.0;
@@ -27,29 +29,38 @@ struct OutcomeScores {
 
 StatusOr<OutcomeScores> OutcomeUncertainty(const HorizonUtility* horizon,
                                            const PathEvaluator& evaluator,
-                                           const std::vector<const EdgeInformation*>& path,
-                                           const std::vector<LinkSlot>& slots,
+                                           const std::vector<const EdgeInformation*>& edges,
+                                           size_t path_size, const std::vector<LinkSlot>& slots,
                                            const std::vector<bool>& outcome,
                                            const PlanningProblem& problem) {
   std::vector<EdgeInformation> assembled;
-  assembled.reserve(path.size());
-  std::vector<const EdgeInformation*> sampled(path.begin(), path.end());
-  std::vector<std::vector<bool>> succeeded(path.size());
-  for (size_t e = 0; e < path.size(); ++e) {
-    succeeded[e].resize(path[e]->links.size());
-    for (size_t j = 0; j < path[e]->links.size(); ++j) {
-      succeeded[e][j] = path[e]->links[j].link.probability >= 1.0;  // certain links always
+  assembled.reserve(edges.size());
+  std::vector<const EdgeInformation*> sampled(edges.begin(), edges.end());
+  std::vector<std::vector<bool>> succeeded(edges.size());
+  for (size_t e = 0; e < edges.size(); ++e) {
+    succeeded[e].resize(edges[e]->links.size());
+    for (size_t j = 0; j < edges[e]->links.size(); ++j) {
+      succeeded[e][j] = edges[e]->links[j].link.probability >= 1.0;  // certain links always
     }
   }
   for (size_t i = 0; i < slots.size(); ++i) succeeded[slots[i].edge][slots[i].link] = outcome[i];
-  for (size_t e = 0; e < path.size(); ++e) {
-    if (path[e]->links.empty()) continue;
-    OASIS_ASSIGN_OR_RETURN(EdgeInformation edge, EdgeWithOutcomes(*path[e], succeeded[e], problem));
+  for (size_t e = 0; e < edges.size(); ++e) {
+    if (edges[e]->links.empty()) continue;
+    OASIS_ASSIGN_OR_RETURN(EdgeInformation edge, EdgeWithOutcomes(*edges[e], succeeded[e], problem));
     assembled.push_back(std::move(edge));
     sampled[e] = &assembled.back();
   }
-  OASIS_ASSIGN_OR_RETURN(const PathUncertainty uncertainty, evaluator.Evaluate(sampled));
   OutcomeScores scores;
+  if (horizon != nullptr && horizon->has_registrations()) {
+    OASIS_ASSIGN_OR_RETURN(const std::vector<PathUncertainty> along,
+                           evaluator.EvaluatePrefixes(sampled, path_size));
+    scores.uncertainty = along.front().uncertainty;
+    std::vector<double> steps;
+    for (size_t k = 1; k < along.size(); ++k) steps.push_back(along[k].uncertainty);
+    scores.horizon = horizon->Mean(steps);
+    return scores;
+  }
+  OASIS_ASSIGN_OR_RETURN(const PathUncertainty uncertainty, evaluator.Evaluate(sampled));
   scores.uncertainty = uncertainty.uncertainty;
   if (horizon != nullptr) {
     OASIS_ASSIGN_OR_RETURN(scores.horizon, horizon->MeanUncertainty(uncertainty.covariance));
@@ -73,10 +84,14 @@ StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
     const PathEvaluator& evaluator, const std::vector<const EdgeInformation*>& path,
     const PlanningProblem& problem, const ExpectedUncertaintyOptions& options) {
   OASIS_RETURN_IF_ERROR(options.Validate());
+  std::vector<const EdgeInformation*> edges = path;
+  if (options.horizon != nullptr && options.horizon->has_registrations()) {
+    for (const EdgeInformation& step : options.horizon->steps()) edges.push_back(&step);
+  }
   std::vector<LinkSlot> slots;
-  for (size_t e = 0; e < path.size(); ++e) {
-    for (size_t j = 0; j < path[e]->links.size(); ++j) {
-      const double p = path[e]->links[j].link.probability;
+  for (size_t e = 0; e < edges.size(); ++e) {
+    for (size_t j = 0; j < edges[e]->links.size(); ++j) {
+      const double p = edges[e]->links[j].link.probability;
       if (p > 0.0 && p < 1.0) slots.push_back({static_cast<int>(e), static_cast<int>(j), p});
     }
   }
@@ -96,7 +111,7 @@ StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
       }
       OASIS_ASSIGN_OR_RETURN(
           const OutcomeScores u,
-          OutcomeUncertainty(options.horizon, evaluator, path, slots, outcome, problem));
+          OutcomeUncertainty(options.horizon, evaluator, edges, path.size(), slots, outcome, problem));
       result.expected += weight * u.uncertainty;
       result.expected_horizon += weight * u.horizon;
       ++result.evaluations;
@@ -120,7 +135,7 @@ StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
     }
     OASIS_ASSIGN_OR_RETURN(
         const OutcomeScores u,
-        OutcomeUncertainty(options.horizon, evaluator, path, slots, outcome, problem));
+        OutcomeUncertainty(options.horizon, evaluator, edges, path.size(), slots, outcome, problem));
     sum += u.uncertainty;
     horizon_sum += u.horizon;
     ++result.evaluations;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/core/snapshot_builder.h"
@@ -20,6 +21,24 @@ double Utility(const Matrix6d& covariance, UtilityCriterion criterion) {
   if (llt.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
   // det(Σ)^(1/6) = exp((2/6) Σ log L_ii), without overflow or underflow of the determinant.
   return std::exp(llt.matrixLLT().diagonal().array().log().sum() / 3.0);
+}
+
+Status CheckPrefixLength(size_t path_size, size_t first) {
+  if (first <= path_size) return Status::Ok();
+  return InvalidArgumentError("prefixes of at least " + std::to_string(first) +
+                              " edges asked of a path of " + std::to_string(path_size));
+}
+
+StatusOr<std::vector<PathUncertainty>> PathEvaluator::EvaluatePrefixes(
+    const std::vector<const EdgeInformation*>& path, size_t first) const {
+  OASIS_RETURN_IF_ERROR(CheckPrefixLength(path.size(), first));
+  std::vector<PathUncertainty> prefixes;
+  for (size_t end = first; end <= path.size(); ++end) {
+    const std::vector<const EdgeInformation*> prefix(path.begin(), path.begin() + end);
+    OASIS_ASSIGN_OR_RETURN(PathUncertainty at_end, Evaluate(prefix));
+    prefixes.push_back(std::move(at_end));
+  }
+  return prefixes;
 }
 
 StatusOr<ReferencePathEvaluator> ReferencePathEvaluator::Create(

@@ -82,6 +82,14 @@ Status PlanningProblem::Validate() const {
       }
       previous = lookahead[k].translation;
     }
+    for (size_t k = 0; after_lookahead && k < after_lookahead->size(); ++k) {
+      const std::string field = "PlanningProblem.after_lookahead[" + std::to_string(k) + "]";
+      OASIS_RETURN_IF_ERROR(CheckPose((*after_lookahead)[k], field));
+      if (((*after_lookahead)[k].translation - previous).norm() < 1e-6) {
+        return InvalidArgumentError(field + " coincides with the pose before it");
+      }
+      previous = (*after_lookahead)[k].translation;
+    }
     OASIS_RETURN_IF_ERROR(CheckPose(T_v_c, "PlanningProblem.T_v_c"));
     for (size_t k = 0; k < first_samples.size(); ++k) {
       if (!first_samples[k].allFinite()) {

@@ -260,4 +260,22 @@ StatusOr<PathUncertainty> ReducedPathEvaluator::Evaluate(
   return Uncertainty(*state);
 }
 
+StatusOr<std::vector<PathUncertainty>> ReducedPathEvaluator::EvaluatePrefixes(
+    const std::vector<const EdgeInformation*>& path, size_t first) const {
+  OASIS_RETURN_IF_ERROR(CheckPrefixLength(path.size(), first));
+  std::vector<PathUncertainty> prefixes;
+  std::shared_ptr<const ReducedPathState> state = Root();
+  if (first == 0) {
+    OASIS_ASSIGN_OR_RETURN(PathUncertainty at_root, Uncertainty(*state));
+    prefixes.push_back(std::move(at_root));
+  }
+  for (size_t k = 0; k < path.size(); ++k) {
+    OASIS_ASSIGN_OR_RETURN(state, Extend(*state, *path[k]));
+    if (k + 1 < first) continue;
+    OASIS_ASSIGN_OR_RETURN(PathUncertainty at_end, Uncertainty(*state));
+    prefixes.push_back(std::move(at_end));
+  }
+  return prefixes;
+}
+
 }  // namespace oasis

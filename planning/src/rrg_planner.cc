@@ -116,7 +116,12 @@ Status RrgPlanner::Setup(PlanningProblem problem) {
   if (options_.horizon_length > 0.0) {
     OASIS_ASSIGN_OR_RETURN(HorizonUtility horizon,
                            HorizonUtility::Create(*problem_copy, options_.horizon_length,
-                                                  options_.utility));
+                                                  options_.utility, &proposer));
+    if (reduced_ != nullptr) {
+      for (const EdgeInformation& step : horizon.steps()) {
+        OASIS_RETURN_IF_ERROR(reduced_->Prepare(step));
+      }
+    }
     horizon_ = std::make_unique<HorizonUtility>(std::move(horizon));
   }
   problem_ = std::move(problem_copy);
@@ -290,7 +295,7 @@ Status RrgPlanner::Propagate(int parent_index, int edge_index) {
   Candidate& added = candidates_[index];
   added.uncertainty = added.score = evaluated->uncertainty;
   if (horizon_ != nullptr && added.vertex == goal_vertex_) {  // back on the nominal policy
-    OASIS_ASSIGN_OR_RETURN(added.score, horizon_->MeanUncertainty(evaluated->covariance));
+    OASIS_ASSIGN_OR_RETURN(added.score, HorizonScore(index, evaluated->covariance));
   }
   added.cost = Cost(added.score, child.revisit_distance);
   if (!AdmitAtVertex(index)) {
@@ -317,6 +322,16 @@ StatusOr<PathUncertainty> RrgPlanner::Evaluate(int index) {
   std::vector<const EdgeInformation*> path;
   for (int e : candidates_.EdgesOf(index)) path.push_back(&roadmap_.edge(e).information);
   return reference_->Evaluate(path);
+}
+
+// Ū_H of a candidate at the goal (docs/objective.md): by the 6 × 6 recursion from its terminating
+// covariance over new ground, else its state carried along the horizon's steps.
+StatusOr<double> RrgPlanner::HorizonScore(int index, const Matrix6d& terminal) const {
+  if (!horizon_->has_registrations()) return horizon_->MeanUncertainty(terminal);
+  if (reduced_ != nullptr) return horizon_->MeanAfter(*reduced_, *states_[index]);
+  std::vector<const EdgeInformation*> path;
+  for (int e : candidates_.EdgesOf(index)) path.push_back(&roadmap_.edge(e).information);
+  return horizon_->MeanAlong(*reference_, path, horizon_->step_pointers());
 }
 
 // The vertex rules of METHOD §6: dominance in (U, d) and at most β candidates per vertex. A

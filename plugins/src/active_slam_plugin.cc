@@ -293,8 +293,9 @@ SurveyRegion ActiveSlamPlugin::RegionFor(const Pose3& current) const {
   return region;
 }
 
-StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(NodeId current_node,
-                                                        const std::vector<Pose3>& lookahead) const {
+StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(
+    NodeId current_node, const std::vector<Pose3>& lookahead,
+    std::optional<std::vector<Pose3>> after_lookahead) const {
   if (snapshot_ == nullptr) {
     return FailedPreconditionError("active_slam: Plan called before the first snapshot");
   }
@@ -303,6 +304,7 @@ StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(NodeId current_node,
   problem.snapshot = snapshot_;
   problem.current_node = current_node;
   problem.lookahead = lookahead;
+  problem.after_lookahead = std::move(after_lookahead);
   problem.region = RegionFor(snapshot_->mean(current));
   problem.saliency = saliency_;
   problem.link_model = link_model_;
@@ -321,8 +323,10 @@ StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(NodeId current_node,
 }
 
 StatusOr<PlanResult> ActiveSlamPlugin::Plan(NodeId current_node,
-                                            const std::vector<Pose3>& lookahead) {
-  OASIS_ASSIGN_OR_RETURN(PlanningProblem problem, MakeProblem(current_node, lookahead));
+                                            const std::vector<Pose3>& lookahead,
+                                            std::optional<std::vector<Pose3>> after_lookahead) {
+  OASIS_ASSIGN_OR_RETURN(PlanningProblem problem,
+                         MakeProblem(current_node, lookahead, std::move(after_lookahead)));
   if (settings_.warm_start) problem.first_samples = previous_best_revisit_;
   RrgPlanner planner(settings_.planner);
   OASIS_RETURN_IF_ERROR(planner.Setup(std::move(problem)));

@@ -1,4 +1,5 @@
 #include "oasis/planning/expected_uncertainty.h"
+#include "oasis/planning/link_proposal.h"
 
 #include <gtest/gtest.h>
 
@@ -101,6 +102,61 @@ TEST(EdgeWithOutcomesTest, EqualsTheEdgeComputedWithCertainOrNoRegistrations) {
 
 // Enumeration against the test's own sum over outcomes with the whole-map reference evaluator;
 // and Jensen: the P_L-weighted information's U is below the expectation.
+// A horizon along the policy expects registrations of its own: their outcomes are enumerated with
+// the path's, and each outcome's Ū_H is that of the path and the horizon's steps with it.
+TEST(ExpectedPathUncertaintyTest, TheHorizonsRegistrationsAreOutcomesToo) {
+  PathSetup s = MakeSetup(0.4);
+  PlanningProblem& problem = s.fixture->problem;
+  const Pose3& last = problem.lookahead.back();
+  problem.after_lookahead = std::vector<Pose3>{
+      Pose3(Eigen::Vector3d(0.0, last.translation.y(), last.translation.z()), last.rotation)};
+  const std::vector<EdgeInformation> edges = PathBack(s, 1, 1);
+  auto proposer = LinkProposer::Create(&problem, s.covariance.get(), 1, 0.0);
+  ASSERT_TRUE(proposer.ok());
+  auto horizon = HorizonUtility::Create(problem, 2.5, UtilityCriterion::kDeterminant, &*proposer);
+  ASSERT_TRUE(horizon.ok()) << horizon.status().ToString();
+  ASSERT_TRUE(horizon->has_registrations());
+  std::vector<EdgeInformation> all = edges;
+  for (const EdgeInformation& step : horizon->steps()) all.push_back(step);
+  const int n = CountLinks(all);
+  ASSERT_GT(n, CountLinks(edges));
+  ASSERT_LE(n, 12);
+
+  ExpectedUncertaintyOptions options;
+  options.max_samples = 1 << n;
+  options.horizon = &horizon.value();
+  auto expected = ExpectedPathUncertainty(*s.reduced, Pointers(edges), problem, options);
+  ASSERT_TRUE(expected.ok()) << expected.status().ToString();
+  EXPECT_TRUE(expected->exact);
+  EXPECT_EQ(expected->uncertain_links, n);
+
+  double sum = 0.0, horizon_sum = 0.0;
+  for (int mask = 0; mask < (1 << n); ++mask) {
+    std::vector<EdgeInformation> outcome;
+    double weight = 1.0;
+    int bit = 0;
+    for (const EdgeInformation& edge : all) {
+      std::vector<bool> made;
+      for (size_t j = 0; j < edge.links.size(); ++j, ++bit) {
+        made.push_back((mask >> bit) & 1);
+        const double p = edge.links[j].link.probability;
+        weight *= made.back() ? p : 1.0 - p;
+      }
+      auto sampled = EdgeWithOutcomes(edge, made, problem);
+      ASSERT_TRUE(sampled.ok());
+      outcome.push_back(std::move(sampled).value());
+    }
+    auto along = s.reference->EvaluatePrefixes(Pointers(outcome), edges.size());
+    ASSERT_TRUE(along.ok());
+    sum += weight * along->front().uncertainty;
+    std::vector<double> steps;
+    for (size_t k = 1; k < along->size(); ++k) steps.push_back((*along)[k].uncertainty);
+    horizon_sum += weight * horizon->Mean(steps);
+  }
+  EXPECT_NEAR(expected->expected, sum, 1e-9 * sum);
+  EXPECT_NEAR(expected->expected_horizon, horizon_sum, 1e-9 * horizon_sum);
+}
+
 TEST(ExpectedPathUncertaintyTest, EnumerationIsTheExpectationOverOutcomes) {
   PathSetup s = MakeSetup(0.35);
   const std::vector<EdgeInformation> edges = PathBack(s, 2, 1);

@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 
 #include "oasis/core/covariance_recovery.h"
+#include "oasis/planning/link_proposal.h"
 #include "testing/numeric_jacobian.h"
 #include "testing/survey_fixture.h"
 
@@ -36,16 +37,72 @@ Matrix6d DenseLastCovariance(const EdgeInformation& edge, const Matrix6d& termin
 // to x_k, so each x_k gets the dense inverse of the horizon cut at x_k.
 double DenseMeanUncertainty(const HorizonUtility& horizon, const PlanningProblem& problem,
                             const Matrix6d& terminal, UtilityCriterion criterion) {
-  const EdgeInformation& edge = horizon.edge();
+  const std::vector<EdgeInformation>& steps = horizon.steps();
   double sum = 0.0;
-  for (int k = 1; k <= edge.num_poses(); ++k) {
-    auto cut = ComputeEdgeWithoutRegistrations(edge.tail, edge.poses[k - 1],
+  for (size_t k = 1; k <= steps.size(); ++k) {
+    auto cut = ComputeEdgeWithoutRegistrations(steps.front().tail, steps[k - 1].poses.back(),
                                                problem.odometry_step_length, problem);
     EXPECT_TRUE(cut.ok());
-    EXPECT_EQ(cut->num_poses(), k);
+    EXPECT_EQ(cut->num_poses(), static_cast<int>(k));
     sum += Utility(DenseLastCovariance(*cut, terminal), criterion);
   }
-  return sum / edge.num_poses();
+  return sum / steps.size();
+}
+
+// The look-ahead chain of the fixture's problem as edges, from the current keyframe.
+std::vector<EdgeInformation> LookaheadEdges(const PlanningProblem& problem,
+                                            const LinkProposer& proposer) {
+  std::vector<EdgeInformation> edges;
+  Pose3 tail = problem.snapshot->mean(*problem.snapshot->IndexOf(problem.current_node));
+  for (const Pose3& head : problem.lookahead) {
+    auto edge = ComputeEdgeInformation(tail, head, problem.odometry_step_length, problem, proposer);
+    EXPECT_TRUE(edge.ok()) << edge.status().ToString();
+    edges.push_back(*std::move(edge));
+    tail = head;
+  }
+  return edges;
+}
+
+std::vector<const EdgeInformation*> Pointers(const std::vector<EdgeInformation>& edges) {
+  std::vector<const EdgeInformation*> pointers;
+  for (const EdgeInformation& edge : edges) pointers.push_back(&edge);
+  return pointers;
+}
+
+// What the horizon's evaluations need for the fixture's problem: its factorization, a link
+// proposer, both evaluators, and the look-ahead chain as edges.
+struct Evaluation {
+  std::unique_ptr<CovarianceRecovery> recovery;
+  std::unique_ptr<LinkProposer> proposer;
+  std::unique_ptr<ReducedPathEvaluator> reduced;
+  std::unique_ptr<ReferencePathEvaluator> reference;
+  std::vector<EdgeInformation> lookahead;
+};
+
+Evaluation MakeEvaluation(const PlanningProblem& problem) {
+  Evaluation e;
+  auto recovery = CovarianceRecovery::Create(problem.snapshot);
+  EXPECT_TRUE(recovery.ok());
+  e.recovery = std::make_unique<CovarianceRecovery>(std::move(recovery).value());
+  auto proposer = LinkProposer::Create(&problem, e.recovery.get(), 4, 0.05);
+  EXPECT_TRUE(proposer.ok()) << proposer.status().ToString();
+  e.proposer = std::make_unique<LinkProposer>(std::move(proposer).value());
+  auto reduced = ReducedPathEvaluator::Create(e.recovery.get(), problem.current_node,
+                                              UtilityCriterion::kDeterminant);
+  auto reference = ReferencePathEvaluator::Create(problem.snapshot, problem.current_node,
+                                                  UtilityCriterion::kDeterminant);
+  EXPECT_TRUE(reduced.ok() && reference.ok());
+  e.reduced = std::make_unique<ReducedPathEvaluator>(std::move(reduced).value());
+  e.reference = std::make_unique<ReferencePathEvaluator>(std::move(reference).value());
+  e.lookahead = LookaheadEdges(problem, *e.proposer);
+  return e;
+}
+
+// The fixture's nominal policy after its look-ahead: on along the new trackline, over the
+// salient end of the trackline before it (x < 2.5), so that exploration expects registrations.
+std::vector<Pose3> AlongTheNextTrackline(const PlanningProblem& problem, double to_x) {
+  const Pose3& last = problem.lookahead.back();
+  return {Pose3(Eigen::Vector3d(to_x, last.translation.y(), last.translation.z()), last.rotation)};
 }
 
 TEST(HorizonUtilityTest, MeanUncertaintyMatchesTheDenseInverse) {
@@ -53,8 +110,8 @@ TEST(HorizonUtilityTest, MeanUncertaintyMatchesTheDenseInverse) {
   for (UtilityCriterion criterion : {UtilityCriterion::kDeterminant, UtilityCriterion::kTrace}) {
     auto horizon = HorizonUtility::Create(fixture->problem, 4.0, criterion);
     ASSERT_TRUE(horizon.ok()) << horizon.status().ToString();
-    EXPECT_EQ(horizon->edge().num_poses(), 8);  // 4 m at the fixture's 0.5 m step
-    EXPECT_TRUE(horizon->edge().links.empty());
+    EXPECT_EQ(horizon->steps().size(), 8u);  // 4 m at the fixture's 0.5 m step
+    EXPECT_FALSE(horizon->has_registrations());
     for (unsigned seed : {1u, 2u, 3u}) {
       const Matrix6d terminal = testing::RandomInformation(seed, 6, 1e-4, 1e-2);
       auto mean = horizon->MeanUncertainty(terminal);
@@ -95,6 +152,132 @@ TEST(HorizonUtilityTest, RefusesALengthThatIsNotPositive) {
     EXPECT_EQ(horizon.status().code(), StatusCode::kInvalidArgument);
     EXPECT_NE(horizon.status().message().find("horizon length"), std::string::npos);
   }
+}
+
+// Along the policy, over ground the map has seen, the horizon expects registrations, and Ū_H
+// needs the path's joint state: the reduced evaluator's state carried along the steps, and any
+// evaluator over the path and the steps, agree with the reference evaluator (a sparse Cholesky
+// of each prefix's Λ_path).
+TEST(HorizonUtilityTest, AlongThePolicyMatchesTheReferenceEvaluator) {
+  auto fixture = MakeSurveyFixture();
+  PlanningProblem& problem = fixture->problem;
+  problem.after_lookahead = AlongTheNextTrackline(problem, 0.0);
+  const Evaluation e = MakeEvaluation(problem);
+  const std::vector<EdgeInformation>& lookahead = e.lookahead;
+  const ReducedPathEvaluator* reduced = e.reduced.get();
+  const ReferencePathEvaluator* reference = e.reference.get();
+  auto horizon = HorizonUtility::Create(problem, 3.0, UtilityCriterion::kDeterminant,
+                                        e.proposer.get());
+  ASSERT_TRUE(horizon.ok()) << horizon.status().ToString();
+  ASSERT_TRUE(horizon->has_registrations());
+  EXPECT_EQ(horizon->steps().size(), 6u);
+  EXPECT_FALSE(horizon->MeanUncertainty(Matrix6d::Identity()).ok());
+
+  std::shared_ptr<const ReducedPathState> state = reduced->Root();
+  for (const EdgeInformation& edge : lookahead) {
+    auto next = reduced->Extend(*state, edge);
+    ASSERT_TRUE(next.ok());
+    state = *next;
+  }
+  auto after = horizon->MeanAfter(*reduced, *state);
+  auto along_reduced = horizon->MeanAlong(*reduced, Pointers(lookahead), horizon->step_pointers());
+  auto along_reference =
+      horizon->MeanAlong(*reference, Pointers(lookahead), horizon->step_pointers());
+  ASSERT_TRUE(after.ok() && along_reduced.ok() && along_reference.ok())
+      << after.status().ToString() << along_reference.status().ToString();
+  EXPECT_NEAR(*after, *along_reference, 1e-9 * *along_reference);
+  EXPECT_NEAR(*along_reduced, *along_reference, 1e-9 * *along_reference);
+
+  // The registrations lower it: the same steps without them carry more.
+  PlanningProblem unseen = problem;
+  auto without = HorizonUtility::Create(unseen, 3.0, UtilityCriterion::kDeterminant, nullptr);
+  ASSERT_TRUE(without.ok());
+  EXPECT_FALSE(without->has_registrations());
+  auto terminal = reduced->Uncertainty(*state);
+  ASSERT_TRUE(terminal.ok());
+  auto drift_only = without->MeanUncertainty(terminal->covariance);
+  ASSERT_TRUE(drift_only.ok());
+  EXPECT_LT(*after, 0.95 * *drift_only);
+  // And without registrations the 6 × 6 recursion is the evaluator's answer.
+  auto drift_reference = without->MeanAlong(*reference, Pointers(lookahead), without->step_pointers());
+  ASSERT_TRUE(drift_reference.ok());
+  EXPECT_NEAR(*drift_only, *drift_reference, 1e-9 * *drift_reference);
+
+  // A step list that does not match the horizon's is refused.
+  auto mismatched = horizon->MeanAlong(*reference, Pointers(lookahead), {});
+  ASSERT_FALSE(mismatched.ok());
+  EXPECT_EQ(mismatched.status().code(), StatusCode::kInvalidArgument);
+}
+
+// The horizon follows the policy for H metres, cut into steps of at most Δd, and stops where the
+// policy stops: after the survey's end nothing is carried, so Ū_H counts those metres as 0.
+TEST(HorizonUtilityTest, FollowsThePolicyForItsLengthAndStopsAtTheSurveysEnd) {
+  auto fixture = MakeSurveyFixture();
+  PlanningProblem& problem = fixture->problem;
+  problem.after_lookahead = AlongTheNextTrackline(problem, 0.0);  // 4 m of policy
+  const Matrix6d terminal = testing::RandomInformation(7, 6, 1e-4, 1e-2);
+  auto clipped = HorizonUtility::Create(problem, 2.2, UtilityCriterion::kDeterminant);
+  ASSERT_TRUE(clipped.ok());
+  double covered = 0.0;
+  for (const EdgeInformation& step : clipped->steps()) {
+    EXPECT_EQ(step.num_poses(), 1);
+    EXPECT_LE(step.length, problem.odometry_step_length + 1e-12);
+    covered += step.length;
+  }
+  EXPECT_NEAR(covered, 2.2, 1e-12);
+  EXPECT_NEAR(clipped->steps().back().poses.back().translation.x(), 4.0 - 2.2, 1e-12);
+
+  auto whole = HorizonUtility::Create(problem, 4.0, UtilityCriterion::kDeterminant);
+  auto past_the_end = HorizonUtility::Create(problem, 10.0, UtilityCriterion::kDeterminant);
+  ASSERT_TRUE(whole.ok() && past_the_end.ok());
+  EXPECT_EQ(past_the_end->steps().size(), whole->steps().size());
+  auto mean_whole = whole->MeanUncertainty(terminal);
+  auto mean_past = past_the_end->MeanUncertainty(terminal);
+  ASSERT_TRUE(mean_whole.ok() && mean_past.ok());
+  EXPECT_NEAR(*mean_past, *mean_whole * 4.0 / 10.0, 1e-12 * *mean_whole);
+
+  problem.after_lookahead = std::vector<Pose3>{};  // the survey ends with the look-ahead
+  auto ended = HorizonUtility::Create(problem, 4.0, UtilityCriterion::kDeterminant);
+  ASSERT_TRUE(ended.ok());
+  EXPECT_TRUE(ended->steps().empty());
+  auto nothing = ended->MeanUncertainty(terminal);
+  ASSERT_TRUE(nothing.ok());
+  EXPECT_EQ(*nothing, 0.0);
+}
+
+TEST(HorizonUtilityTest, PlanningProblemRefusesARepeatedPoseAfterTheLookahead) {
+  auto fixture = MakeSurveyFixture();
+  PlanningProblem& problem = fixture->problem;
+  problem.after_lookahead = std::vector<Pose3>{problem.lookahead.back()};
+  const Status status = problem.Validate();
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("after_lookahead[0]"), std::string::npos) << status.message();
+  problem.after_lookahead = std::vector<Pose3>{
+      Pose3(Eigen::Vector3d(std::nan(""), 0.0, 0.0), Eigen::Quaterniond::Identity())};
+  EXPECT_FALSE(problem.Validate().ok());
+}
+
+// ReducedPathEvaluator::EvaluatePrefixes (one extension per edge) against the default (each
+// prefix evaluated apart, here by the reference evaluator).
+TEST(HorizonUtilityTest, PrefixesOfTheReducedEvaluatorMatchTheReference) {
+  auto fixture = MakeSurveyFixture();
+  const Evaluation e = MakeEvaluation(fixture->problem);
+  const std::vector<EdgeInformation>& lookahead = e.lookahead;
+  const ReducedPathEvaluator* reduced = e.reduced.get();
+  const ReferencePathEvaluator* reference = e.reference.get();
+  for (size_t first : {size_t{0}, size_t{3}, lookahead.size()}) {
+    auto fast = reduced->EvaluatePrefixes(Pointers(lookahead), first);
+    auto slow = reference->EvaluatePrefixes(Pointers(lookahead), first);
+    ASSERT_TRUE(fast.ok() && slow.ok());
+    ASSERT_EQ(fast->size(), lookahead.size() - first + 1);
+    ASSERT_EQ(slow->size(), fast->size());
+    for (size_t k = 0; k < fast->size(); ++k) {
+      EXPECT_NEAR((*fast)[k].uncertainty, (*slow)[k].uncertainty, 1e-9 * (*slow)[k].uncertainty);
+    }
+  }
+  auto too_long = reduced->EvaluatePrefixes(Pointers(lookahead), lookahead.size() + 1);
+  ASSERT_FALSE(too_long.ok());
+  EXPECT_EQ(too_long.status().code(), StatusCode::kInvalidArgument);
 }
 
 }  // namespace

@@ -352,6 +352,38 @@ TEST(RrgPlannerTest, AHorizonScoresTheExplorationAfterThePath) {
   EXPECT_LE(with->predicted_cost, with->explore_cost);
 }
 
+// With the policy after the look-ahead given, the horizon follows it and expects the
+// registrations exploration will make there: the reduced and reference evaluators score it
+// alike, and it carries less than the straight line over the same ground without them.
+TEST(RrgPlannerTest, AHorizonAlongThePolicyExpectsItsRegistrations) {
+  auto fixture = MakeSurveyFixture();
+  PlanningProblem& problem = fixture->problem;
+  RrgPlannerOptions options = NearThresholdOptions(problem);
+  options.horizon_length = 3.0;
+  auto straight = Plan(options, problem, 10);
+  ASSERT_TRUE(straight.ok()) << straight.status().ToString();
+  // The straight line continues the look-ahead's last step (−x), over the salient keyframes.
+  const Pose3& last = problem.lookahead.back();
+  problem.after_lookahead = std::vector<Pose3>{
+      Pose3(Eigen::Vector3d(0.0, last.translation.y(), last.translation.z()), last.rotation)};
+  PlanResult results[2];
+  for (auto evaluator :
+       {RrgPlannerOptions::Evaluator::kReduced, RrgPlannerOptions::Evaluator::kReference}) {
+    options.evaluator = evaluator;
+    auto result = Plan(options, problem, 10);
+    ASSERT_TRUE(result.ok()) << result.status().ToString();
+    results[evaluator == RrgPlannerOptions::Evaluator::kReduced ? 0 : 1] = *result;
+  }
+  EXPECT_EQ(results[0].action, results[1].action);
+  EXPECT_NEAR(results[0].explore_horizon_uncertainty, results[1].explore_horizon_uncertainty,
+              1e-9 * results[1].explore_horizon_uncertainty);
+  EXPECT_NEAR(results[0].horizon_uncertainty, results[1].horizon_uncertainty,
+              1e-9 * results[1].horizon_uncertainty);
+  EXPECT_NEAR(results[0].explore_uncertainty, straight->explore_uncertainty,
+              1e-9 * straight->explore_uncertainty);
+  EXPECT_LT(results[0].explore_horizon_uncertainty, 0.95 * straight->explore_horizon_uncertainty);
+}
+
 TEST(RrgPlannerTest, ReducedAndReferenceEvaluatorsGiveTheSamePlan) {
   auto fixture = MakeSurveyFixture();
   RrgPlannerOptions options = SmallEventOptions();

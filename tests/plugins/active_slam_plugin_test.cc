@@ -61,6 +61,40 @@ TEST(ActiveSlamPluginTest, PlansThroughTheHostOnTheLatestSnapshot) {
   ASSERT_TRUE(host.StopAll().ok());
 }
 
+// The host's policy after the look-ahead reaches the planner: with a horizon, the plan scores the
+// exploration along it (with the registrations it expects there) in place of a straight line, and
+// a bad pose in it is refused by name.
+TEST(ActiveSlamPluginTest, PassesThePolicyAfterTheLookaheadToTheHorizon) {
+  auto fixture = testing::MakeSurveyFixture();
+  auto config = PluginConfig::Parse(
+      "iterations = 10\nbudget_ms = 0\nd_upper = 12\nmax_edge = 1.5\nnear_radius = 1.6\n"
+      "footprint = 2.5\nthreshold = 0.0004\nseed = 3\nhorizon = 3\n");
+  ASSERT_TRUE(config.ok()) << config.status().ToString();
+  ActiveSlamPlugin plugin;
+  ASSERT_TRUE(plugin.Initialize(*config).ok());
+  ASSERT_TRUE(plugin.Start().ok());
+  ASSERT_TRUE(plugin.OnSnapshot(fixture->problem.snapshot).ok());
+  const NodeId current = fixture->problem.current_node;
+  const std::vector<Pose3>& lookahead = fixture->problem.lookahead;
+  auto straight = plugin.Plan(current, lookahead);
+  ASSERT_TRUE(straight.ok()) << straight.status().ToString();
+  const Pose3& last = lookahead.back();
+  const std::vector<Pose3> policy = {
+      Pose3(Eigen::Vector3d(0.0, last.translation.y(), last.translation.z()), last.rotation)};
+  auto along = plugin.Plan(current, lookahead, policy);
+  ASSERT_TRUE(along.ok()) << along.status().ToString();
+  EXPECT_GT(straight->explore_horizon_uncertainty, 0.0);
+  // The same ground, with the registrations over the salient keyframes it passes.
+  EXPECT_LT(along->explore_horizon_uncertainty, straight->explore_horizon_uncertainty);
+
+  auto repeated = plugin.Plan(current, lookahead, std::vector<Pose3>{last});
+  ASSERT_FALSE(repeated.ok());
+  EXPECT_EQ(repeated.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(repeated.status().message().find("after_lookahead[0]"), std::string::npos)
+      << repeated.status().message();
+  ASSERT_TRUE(plugin.Stop().ok());
+}
+
 // An attempt with the new keyframe's position is scored as a prediction before it is learned:
 // the P_L the planner would have used there (GP from the latest snapshot, link model and
 // calibration before the outcome) goes into the reliability diagram, the raw P_L into the

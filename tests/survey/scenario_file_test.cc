@@ -289,6 +289,28 @@ TEST(ScenarioFile, FormatWritesPatchesNoneForNoPatches) {
   ExpectSameScenario(*parsed, s);
 }
 
+// `horizon = trackline` is one trackline's length, whatever length_u the file or its base gives;
+// it round-trips as the word, and a value that is neither a number nor the word is refused.
+TEST(ScenarioFile, HorizonOfOneTrackline) {
+  const StatusOr<Scenario> parsed = Parse("base = basin-band\nlength_u = 12.5\nhorizon = trackline\n");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  EXPECT_FALSE(parsed->horizon.has_value());
+  EXPECT_EQ(parsed->HorizonLength(), 12.5);
+  const std::string text = FormatScenario(*parsed);
+  EXPECT_NE(text.find("horizon = trackline\n"), std::string::npos) << text;
+  const StatusOr<Scenario> again = Parse(text);
+  ASSERT_TRUE(again.ok()) << again.status().ToString();
+  ExpectSameScenario(*again, *parsed);
+
+  const StatusOr<Scenario> metres = Parse("horizon = 7\n");
+  ASSERT_TRUE(metres.ok());
+  EXPECT_EQ(metres->HorizonLength(), 7.0);
+  const StatusOr<Scenario> bad = Parse("horizon = lane\n");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("'trackline'"), std::string::npos) << bad.status().message();
+  EXPECT_NE(bad.status().message().find("line 1"), std::string::npos) << bad.status().message();
+}
+
 struct Refusal {
   const char* what;
   std::string text;

@@ -148,7 +148,9 @@ TEST(SurveySimulatorTest, ProposedPlansAtTracklineEndsAndRecordsOutcomes) {
     EXPECT_FALSE(outcome && event.superseded);
     if (outcome) {
       ++resolved;
-      EXPECT_GE(event.actual_length, 0.9 * scenario.lookahead);  // less where closures move the estimate
+      // The planned path, to within closures that move the estimate (the look-ahead is shorter
+      // within `lookahead` of the survey's end).
+      EXPECT_GE(event.actual_length, 0.9 * event.predicted_length) << event.predicted_length;
     }
   }
   EXPECT_GE(resolved, 1);

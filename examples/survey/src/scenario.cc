@@ -101,7 +101,8 @@ Status Scenario::Validate() const {
       .Check("budget_ms", budget_ms, budget_ms >= 0.0, ">= 0")
       .Check("gp_refit_every", gp_refit_every, gp_refit_every >= 1, ">= 1")
       .Check("warm_start", warm_start, warm_start == 0 || warm_start == 1, "0 or 1")
-      .Check("horizon", horizon, horizon >= 0.0 && std::isfinite(horizon), "finite and >= 0");
+      .Check("horizon", HorizonLength(), HorizonLength() >= 0.0 && std::isfinite(HorizonLength()),
+             "finite and >= 0");
   for (int i = 0; i < 6; ++i) {
     c.Check("odometry_sigma", odometry_sigma[i], odometry_sigma[i] > 0.0, "> 0 (all six)");
   }

@@ -16,7 +16,7 @@
 namespace oasis::survey {
 namespace {
 
-enum class KeyType { kBase, kName, kKind, kHullTracklines, kDouble, kInt, kOdometrySigma, kRegistrationSigma, kPatch, kPatches };
+enum class KeyType { kBase, kName, kKind, kHullTracklines, kDouble, kInt, kOdometrySigma, kRegistrationSigma, kPatch, kPatches, kHorizon };
 
 // One key of the format. The table's order is the order FormatScenario writes them in, each
 // `section` (if any) as a comment before its key.
@@ -82,7 +82,7 @@ const std::vector<Key>& Keys() {
       Real("budget_ms", &Scenario::budget_ms),
       Integer("gp_refit_every", &Scenario::gp_refit_every),
       Integer("warm_start", &Scenario::warm_start),
-      Real("horizon", &Scenario::horizon),
+      Special("horizon", KeyType::kHorizon),
   };
   return keys;
 }
@@ -241,6 +241,18 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
         scenario.hull_tracklines = *tracklines;
         break;
       }
+      case KeyType::kHorizon: {
+        if (value == "trackline") {
+          scenario.horizon.reset();
+          break;
+        }
+        double metres = 0.0;
+        if (const char* problem = ParseReal(value, &metres)) {
+          return at.Error(key, value, std::string(problem) + " (nor 'trackline')");
+        }
+        scenario.horizon = metres;
+        break;
+      }
       case KeyType::kDouble:
         if (const char* problem = ParseReal(value, &(scenario.*entry->real))) return at.Error(key, value, problem);
         break;
@@ -319,6 +331,10 @@ std::string FormatScenario(const Scenario& scenario) {
         break;
       case KeyType::kHullTracklines:
         out << "hull_tracklines = " << ToString(scenario.hull_tracklines) << "\n";
+        break;
+      case KeyType::kHorizon:
+        out << "horizon = " << (scenario.horizon ? ExactNumber(*scenario.horizon) : "trackline")
+            << "\n";
         break;
       case KeyType::kDouble:
         out << key.key << " = " << ExactNumber(scenario.*key.real) << "\n";

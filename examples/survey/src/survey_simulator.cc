@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <optional>
 #include <random>
 
 #include <glog/logging.h>
@@ -72,7 +73,9 @@ class SurveySimulator::Impl {
   Status PlanProposed(NodeId current);
   // Dispatches the current snapshot and plans; an error says what failed (the snapshot, the
   // plugin, the planner).
-  StatusOr<PlanResult> PlanOnSnapshot(NodeId current, const std::vector<Pose3>& lookahead);
+  StatusOr<PlanResult> PlanOnSnapshot(NodeId current, const std::vector<Pose3>& lookahead,
+                                      std::optional<std::vector<Pose3>> after_lookahead);
+  std::vector<Pose3> NominalPoses(double s_begin, double s_end) const;
   Status PlanPdn(NodeId current, double uncertainty);
   void StartRevisit(std::vector<Eigen::Vector3d> waypoints, double planned_length);
   StatusOr<Eigen::Vector3d> NextRoutePoint();
@@ -157,7 +160,7 @@ Status SurveySimulator::Impl::SetUpPlugin() {
       {"survey_plane", plane_name},
       {"fit_gp_every", std::to_string(s.gp_refit_every)},
       {"warm_start", std::to_string(s.warm_start)},
-      {"horizon", ExactNumber(s.horizon)},
+      {"horizon", ExactNumber(s.HorizonLength())},
       {"footprint", ExactNumber(s.footprint)},
       // SLAM tries no registration within 2·footprint of path back (SlamSession::ProposeLinks).
       {"min_link_age", ExactNumber(2.0 * s.footprint / s.speed)},
@@ -429,23 +432,35 @@ Status SurveySimulator::Impl::PlanPdn(NodeId current, double uncertainty) {
   return Status::Ok();
 }
 
-Status SurveySimulator::Impl::PlanProposed(NodeId current) {
-  // The look-ahead: the policy's next `lookahead` metres as poses at most max_edge apart and at
-  // its corners, so that the chain follows the policy (a chain edge is straight).
-  std::vector<Pose3> lookahead;
-  const double s_end = std::min(policy_s_ + scenario_.lookahead, policy_.length());
-  Eigen::Vector3d previous = policy_.PointAt(policy_s_);
-  for (const Eigen::Vector3d& corner : policy_.PathBetween(policy_s_, s_end)) {
+// The policy's path from s_begin to s_end as poses at most max_edge apart and at its corners, so
+// that a chain of straight edges between them follows the policy.
+std::vector<Pose3> SurveySimulator::Impl::NominalPoses(double s_begin, double s_end) const {
+  std::vector<Pose3> poses;
+  Eigen::Vector3d previous = policy_.PointAt(s_begin);
+  for (const Eigen::Vector3d& corner : policy_.PathBetween(s_begin, s_end)) {
     const double leg = (corner - previous).norm();
     const int pieces = static_cast<int>(std::ceil(leg / scenario_.max_edge - 1e-9));
     for (int k = 1; k <= pieces; ++k) {
       const Eigen::Vector3d point = previous + (corner - previous) * (static_cast<double>(k) / pieces);
-      if (!lookahead.empty() && (point - lookahead.back().translation).norm() < 0.05) continue;
-      lookahead.emplace_back(point, world_.NominalRotation());
+      if (!poses.empty() && (point - poses.back().translation).norm() < 0.05) continue;
+      if ((point - policy_.PointAt(s_begin)).norm() < 1e-6) continue;  // no zero-length step
+      poses.emplace_back(point, world_.NominalRotation());
     }
     previous = corner;
   }
+  return poses;
+}
+
+Status SurveySimulator::Impl::PlanProposed(NodeId current) {
+  // The look-ahead: the policy's next `lookahead` metres.
+  const double s_end = std::min(policy_s_ + scenario_.lookahead, policy_.length());
+  const std::vector<Pose3> lookahead = NominalPoses(policy_s_, s_end);
   if (lookahead.empty()) return Status::Ok();
+  // With a horizon, the policy after it, up to the horizon or the survey's end.
+  std::optional<std::vector<Pose3>> after_lookahead;
+  if (const double horizon = scenario_.HorizonLength(); horizon > 0.0) {
+    after_lookahead = NominalPoses(s_end, std::min(s_end + horizon, policy_.length()));
+  }
   // A plan still being carried out is replaced: it has no outcome to compare with.
   for (const PendingEvent& pending : pending_) result_.planning_events[pending.index].superseded = true;
   pending_.clear();
@@ -454,7 +469,7 @@ Status SurveySimulator::Impl::PlanProposed(NodeId current) {
   event.path_length = path_length_;
   event.actual_uncertainty = std::nan("");
   event.actual_length = std::nan("");
-  const StatusOr<PlanResult> plan = PlanOnSnapshot(current, lookahead);
+  const StatusOr<PlanResult> plan = PlanOnSnapshot(current, lookahead, std::move(after_lookahead));
   if (!plan.ok()) {
     // The survey goes on exploring; the event says why it could not plan.
     event.action = ToString(PlanAction::kExplore);
@@ -486,14 +501,15 @@ Status SurveySimulator::Impl::PlanProposed(NodeId current) {
   return Status::Ok();
 }
 
-StatusOr<PlanResult> SurveySimulator::Impl::PlanOnSnapshot(NodeId current,
-                                                          const std::vector<Pose3>& lookahead) {
+StatusOr<PlanResult> SurveySimulator::Impl::PlanOnSnapshot(
+    NodeId current, const std::vector<Pose3>& lookahead,
+    std::optional<std::vector<Pose3>> after_lookahead) {
   StatusOr<std::shared_ptr<const InformationSnapshot>> snapshot = slam_.Snapshot();
   if (!snapshot.ok()) return snapshot.status().WithContext("SLAM snapshot");
   host_.Dispatch(*std::move(snapshot));
   const PluginState state = host_.states().front();
   if (!state.enabled) return FailedPreconditionError("the active SLAM plugin is disabled: " + state.failure);
-  const StatusOr<PlanResult> plan = plugin_->Plan(current, lookahead);
+  const StatusOr<PlanResult> plan = plugin_->Plan(current, lookahead, std::move(after_lookahead));
   if (!plan.ok()) return plan.status().WithContext("planner");
   return plan;
 }

@@ -36,7 +36,8 @@ struct ExpectedUncertaintyOptions {
   int max_samples = 64;
   // Seed of the sampler.
   std::uint32_t seed = 1;
-  // When set, E[Ū_H] over the same outcomes too (HorizonUtility, docs/objective.md); not owned.
+  // When set, E[Ū_H] over the same outcomes too (HorizonUtility, docs/objective.md); the
+  // registrations the horizon expects are sampled with the path's. Not owned.
   const HorizonUtility* horizon = nullptr;
 
   Status Validate() const;  // names the field and its value

@@ -40,7 +40,16 @@ class PathEvaluator {
   virtual ~PathEvaluator() = default;
   // `path` lists the traversed edges in order (empty: the current keyframe itself).
   virtual StatusOr<PathUncertainty> Evaluate(const std::vector<const EdgeInformation*>& path) const = 0;
+  // The terminating covariance and U of every prefix of `path` at least `first` edges long, in
+  // order of length (path.size() − first + 1 of them): what the robot carries at each edge's
+  // end. InvalidArgument when first > path.size(). This default evaluates each prefix apart; an
+  // evaluator that extends a state edge by edge overrides it.
+  virtual StatusOr<std::vector<PathUncertainty>> EvaluatePrefixes(
+      const std::vector<const EdgeInformation*>& path, size_t first) const;
 };
+
+// OK when `first` ≤ `path_size`, else the InvalidArgument EvaluatePrefixes returns.
+Status CheckPrefixLength(size_t path_size, size_t first);
 
 class ReferencePathEvaluator final : public PathEvaluator {
  public:

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,6 +43,11 @@ struct PlanningProblem {
   NodeId current_node = 0;                              // the robot's latest keyframe
   // Poses the nominal policy reaches next, in order (≥ 1): the look-ahead chain.
   std::vector<Pose3> lookahead;
+  // The nominal policy's poses after the look-ahead, in order, when the host knows them: the
+  // horizon objective (RrgPlannerOptions::horizon_length > 0, docs/objective.md) then follows
+  // them with the registrations they will make, and stops where they stop (the survey's end).
+  // Absent: the horizon is a straight line over new ground.
+  std::optional<std::vector<Pose3>> after_lookahead;
   SurveyRegion region;
 
   std::shared_ptr<const SaliencyGp> saliency;  // predicts S_L at virtual poses
@@ -88,7 +94,8 @@ struct PlanningProblem {
   std::vector<Eigen::Vector3d> first_samples;
 
   // Names the first invalid field: missing snapshot/models, no gauge, current node not in the
-  // snapshot, empty look-ahead, non-finite poses, invalid region or noise models.
+  // snapshot, empty look-ahead, non-finite or repeated poses in the look-ahead or after it,
+  // invalid region or noise models.
   Status Validate() const;
 };
 

@@ -66,6 +66,9 @@ class ReducedPathEvaluator final : public PathEvaluator {
 
   // PathEvaluator: extends from the root along `path` (no caching).
   StatusOr<PathUncertainty> Evaluate(const std::vector<const EdgeInformation*>& path) const override;
+  // One extension per edge, the prefixes read off on the way.
+  StatusOr<std::vector<PathUncertainty>> EvaluatePrefixes(
+      const std::vector<const EdgeInformation*>& path, size_t first) const override;
 
   // Keyframes whose prior covariance the event has recovered so far.
   int num_cached_keyframes() const { return cache_->num_covered(); }

@@ -94,8 +94,10 @@ struct RrgPlannerOptions {
   bool prune_by_cost_bound = true;  // drop P' if (1 − α) d/d_upper alone exceeds exploring's cost
   // The objective's horizon (docs/objective.md), metres, finite, ≥ 0. With a horizon, a candidate
   // back on the nominal policy is scored by Ū_H, the mean U over this much exploration after
-  // it (HorizonUtility), in place of U at its end: C = α Ū_H/U_upper + (1 − α) d/d_upper. 0: U
-  // at the end of the look-ahead (METHOD §5, the paper's objective). Default 0.
+  // it (HorizonUtility), in place of U at its end: C = α Ū_H/U_upper + (1 − α) d/d_upper. The
+  // horizon follows PlanningProblem::after_lookahead, with its registrations, when the host gives
+  // it, else a straight line over new ground. 0: U at the end of the look-ahead (METHOD §5, the
+  // paper's objective). Default 0.
   double horizon_length = 0.0;
   // Seed of the sampler.
   std::uint32_t seed = 1;
@@ -172,6 +174,7 @@ class RrgPlanner {
   Status ProcessQueue();
   Status Propagate(int candidate, int edge);
   StatusOr<PathUncertainty> Evaluate(int candidate);
+  StatusOr<double> HorizonScore(int candidate, const Matrix6d& terminal) const;
   bool AdmitAtVertex(int candidate);
   double Cost(double uncertainty, double revisit_distance) const;
   void UpdateBest(int candidate);

@@ -51,6 +51,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "oasis/planning/link_calibration.h"
@@ -74,7 +75,10 @@ class ActiveSlamPlugin final : public Plugin {
 
   // Plans one event on the latest snapshot. FailedPrecondition before the first snapshot;
   // errors of the problem (unknown current node, empty look-ahead, ...) name the field.
-  StatusOr<PlanResult> Plan(NodeId current_node, const std::vector<Pose3>& lookahead);
+  // `after_lookahead`: the nominal policy's poses after the look-ahead, when the host knows them
+  // (PlanningProblem::after_lookahead; the horizon objective follows them).
+  StatusOr<PlanResult> Plan(NodeId current_node, const std::vector<Pose3>& lookahead,
+                            std::optional<std::vector<Pose3>> after_lookahead = std::nullopt);
   // One registration attempt SLAM made between an older keyframe (the target) and a new one.
   struct RegistrationAttempt {
     double target_saliency = 0.0;   // measured S_L of the target's image, [0, 1]
@@ -106,8 +110,8 @@ class ActiveSlamPlugin final : public Plugin {
   const RrgPlannerOptions& planner_options() const { return settings_.planner; }
 
  private:
-  StatusOr<PlanningProblem> MakeProblem(NodeId current_node,
-                                        const std::vector<Pose3>& lookahead) const;
+  StatusOr<PlanningProblem> MakeProblem(NodeId current_node, const std::vector<Pose3>& lookahead,
+                                        std::optional<std::vector<Pose3>> after_lookahead) const;
   SurveyRegion RegionFor(const Pose3& current) const;
   // Records, for each keyframe of `snapshot` with a saliency that the previous snapshot did not
   // hold, the previous GP's prediction there against that saliency (SaliencyCalibration).

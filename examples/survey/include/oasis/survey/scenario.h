@@ -16,6 +16,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -108,9 +109,11 @@ struct Scenario {
   int iterations = 200;            // RRG iterations per event, ≥ 1 (the deterministic budget)
   double budget_ms = 1000.0;       // time cap per event, ms, ≥ 0 (0: none)
   int gp_refit_every = 5;          // refit the GP's hyperparameters every N snapshots, ≥ 1
-  // Metres of exploration after a candidate whose mean U the objective scores (0: U at the end
-  // of the look-ahead; RrgPlannerOptions::horizon_length), ≥ 0.
-  double horizon = 0.0;
+  // Metres of exploration after a candidate whose mean U the objective scores, along the
+  // nominal policy with the registrations it expects (docs/objective.md;
+  // RrgPlannerOptions::horizon_length), ≥ 0; 0: U at the end of the look-ahead, the paper's
+  // objective. Absent (the default): one trackline, HorizonLength().
+  std::optional<double> horizon;
   // 1: each event samples the previous event's best revisit first (PlanningProblem::first_samples).
   int warm_start = 0;              // 0 or 1
 
@@ -118,6 +121,8 @@ struct Scenario {
   std::vector<double> TracklineOffsets() const;
   // InvalidArgument naming the first invalid field and its value ("scenario 'x': field
   // 'trackline_spacing' must be > 0, got -1").
+  // The horizon in metres: `horizon`, or one trackline's length (length_u) when it is absent.
+  double HorizonLength() const { return horizon.value_or(length_u); }
   Status Validate() const;
 };
 
