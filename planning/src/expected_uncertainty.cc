@@ -57,7 +57,7 @@ StatusOr<OutcomeScores> OutcomeUncertainty(const HorizonUtility* horizon,
     scores.uncertainty = along.front().uncertainty;
     std::vector<double> steps;
     for (size_t k = 1; k < along.size(); ++k) steps.push_back(along[k].uncertainty);
-    scores.horizon = horizon->Mean(steps);
+    OASIS_ASSIGN_OR_RETURN(scores.horizon, horizon->Mean(steps));
     return scores;
   }
   OASIS_ASSIGN_OR_RETURN(const PathUncertainty uncertainty, evaluator.Evaluate(sampled));
@@ -80,10 +80,14 @@ Status ExpectedUncertaintyOptions::Validate() const {
   return Status::Ok();
 }
 
-StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
-    const PathEvaluator& evaluator, const std::vector<const EdgeInformation*>& path,
-    const PlanningProblem& problem, const ExpectedUncertaintyOptions& options) {
-  OASIS_RETURN_IF_ERROR(options.Validate());
+namespace {
+
+// E[U] and E[Ū_H] over the outcomes of the path's registrations and, when the horizon expects
+// registrations of its own, of the horizon's too.
+StatusOr<ExpectedUncertaintyResult> Expectation(const PathEvaluator& evaluator,
+                                                const std::vector<const EdgeInformation*>& path,
+                                                const PlanningProblem& problem,
+                                                const ExpectedUncertaintyOptions& options) {
   std::vector<const EdgeInformation*> edges = path;
   if (options.horizon != nullptr && options.horizon->has_registrations()) {
     for (const EdgeInformation& step : options.horizon->steps()) edges.push_back(&step);
@@ -142,6 +146,33 @@ StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
   }
   result.expected = sum / samples;
   result.expected_horizon = horizon_sum / samples;
+  return result;
+}
+
+}  // namespace
+
+StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
+    const PathEvaluator& evaluator, const std::vector<const EdgeInformation*>& path,
+    const PlanningProblem& problem, const ExpectedUncertaintyOptions& options) {
+  OASIS_RETURN_IF_ERROR(options.Validate());
+  if (options.horizon == nullptr || !options.horizon->has_registrations()) {
+    OASIS_ASSIGN_OR_RETURN(ExpectedUncertaintyResult result,
+                           Expectation(evaluator, path, problem, options));
+    result.horizon_exact = result.exact;
+    return result;
+  }
+  // U at the path's end does not depend on the horizon's registrations: E[U] is taken over the
+  // path's outcomes alone (exact whenever they are few enough), E[Ū_H] over both together.
+  ExpectedUncertaintyOptions path_only = options;
+  path_only.horizon = nullptr;
+  OASIS_ASSIGN_OR_RETURN(ExpectedUncertaintyResult result,
+                         Expectation(evaluator, path, problem, path_only));
+  OASIS_ASSIGN_OR_RETURN(const ExpectedUncertaintyResult joint,
+                         Expectation(evaluator, path, problem, options));
+  result.expected_horizon = joint.expected_horizon;
+  result.horizon_uncertain_links = joint.uncertain_links - result.uncertain_links;
+  result.horizon_exact = joint.exact;
+  result.evaluations += joint.evaluations;
   return result;
 }
 

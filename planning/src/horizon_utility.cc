@@ -33,7 +33,7 @@ std::vector<Pose3> CutPolyline(const Pose3& start, const std::vector<Pose3>& cor
     if (leg < 1e-9) continue;  // a repeated corner (PlanningProblem::Validate refuses them)
     if (travelled + leg >= length) {
       const double s = (length - travelled) / leg;
-      if (s > 1e-9) {
+      if (length - travelled > 1e-6) {  // no step shorter than PlanningProblem::Validate allows
         const Pose3 end(tail.translation + s * (corner.translation - tail.translation),
                         tail.rotation.slerp(s, corner.rotation).normalized());
         for (const Pose3& pose : InterpolatePoses(tail, end, step)) poses.push_back(pose);
@@ -66,6 +66,13 @@ StatusOr<HorizonUtility> HorizonUtility::Create(const PlanningProblem& problem, 
   std::vector<Pose3> poses;
   const bool along_policy = problem.after_lookahead.has_value();
   if (along_policy) {
+    for (size_t k = 0; k < problem.after_lookahead->size(); ++k) {
+      const Pose3& pose = (*problem.after_lookahead)[k];
+      if (!pose.translation.allFinite() || !pose.rotation.coeffs().allFinite()) {
+        return InvalidArgumentError("horizon: PlanningProblem.after_lookahead[" +
+                                    std::to_string(k) + "] is not finite");
+      }
+    }
     poses = CutPolyline(last, *problem.after_lookahead, length, problem.odometry_step_length);
   } else {
     const Eigen::Vector3d before = problem.lookahead.size() > 1
@@ -118,11 +125,14 @@ std::vector<const EdgeInformation*> HorizonUtility::step_pointers() const {
   return pointers;
 }
 
-double HorizonUtility::Mean(const std::vector<double>& uncertainties) const {
-  double sum = 0.0;
-  for (size_t k = 0; k < uncertainties.size() && k < steps_.size(); ++k) {
-    sum += steps_[k].length * uncertainties[k];
+StatusOr<double> HorizonUtility::Mean(const std::vector<double>& uncertainties) const {
+  if (uncertainties.size() != steps_.size()) {
+    return InvalidArgumentError("horizon: " + std::to_string(uncertainties.size()) +
+                                " uncertainties given for " + std::to_string(steps_.size()) +
+                                " steps");
   }
+  double sum = 0.0;
+  for (size_t k = 0; k < steps_.size(); ++k) sum += steps_[k].length * uncertainties[k];
   return sum / length_;
 }
 

@@ -100,10 +100,9 @@ TEST(EdgeWithOutcomesTest, EqualsTheEdgeComputedWithCertainOrNoRegistrations) {
   EXPECT_NE(wrong.status().message().find("1 outcomes for an edge with"), std::string::npos);
 }
 
-// Enumeration against the test's own sum over outcomes with the whole-map reference evaluator;
-// and Jensen: the P_L-weighted information's U is below the expectation.
-// A horizon along the policy expects registrations of its own: their outcomes are enumerated with
-// the path's, and each outcome's Ū_H is that of the path and the horizon's steps with it.
+// A horizon along the policy expects registrations of its own: E[Ū_H] enumerates their outcomes
+// with the path's, each outcome's Ū_H that of the path and the horizon's steps with it, while
+// E[U] at the path's end stays the expectation over the path's outcomes alone.
 TEST(ExpectedPathUncertaintyTest, TheHorizonsRegistrationsAreOutcomesToo) {
   PathSetup s = MakeSetup(0.4);
   PlanningProblem& problem = s.fixture->problem;
@@ -128,7 +127,21 @@ TEST(ExpectedPathUncertaintyTest, TheHorizonsRegistrationsAreOutcomesToo) {
   auto expected = ExpectedPathUncertainty(*s.reduced, Pointers(edges), problem, options);
   ASSERT_TRUE(expected.ok()) << expected.status().ToString();
   EXPECT_TRUE(expected->exact);
-  EXPECT_EQ(expected->uncertain_links, n);
+  EXPECT_TRUE(expected->horizon_exact);
+  EXPECT_EQ(expected->uncertain_links, CountLinks(edges));
+  EXPECT_EQ(expected->horizon_uncertain_links, n - CountLinks(edges));
+  // E[U] is the same as without the horizon, and stays exact with the default sample count
+  // (which the path's outcomes alone fit and the joint ones do not).
+  ExpectedUncertaintyOptions defaults;
+  auto without = ExpectedPathUncertainty(*s.reduced, Pointers(edges), problem, defaults);
+  defaults.horizon = &horizon.value();
+  auto with_default = ExpectedPathUncertainty(*s.reduced, Pointers(edges), problem, defaults);
+  ASSERT_TRUE(without.ok() && with_default.ok());
+  ASSERT_GT(1 << n, defaults.max_samples);
+  ASSERT_LE(1 << CountLinks(edges), defaults.max_samples);
+  EXPECT_EQ(with_default->expected, without->expected);
+  EXPECT_TRUE(with_default->exact);
+  EXPECT_FALSE(with_default->horizon_exact);
 
   double sum = 0.0, horizon_sum = 0.0;
   for (int mask = 0; mask < (1 << n); ++mask) {
@@ -151,12 +164,16 @@ TEST(ExpectedPathUncertaintyTest, TheHorizonsRegistrationsAreOutcomesToo) {
     sum += weight * along->front().uncertainty;
     std::vector<double> steps;
     for (size_t k = 1; k < along->size(); ++k) steps.push_back((*along)[k].uncertainty);
-    horizon_sum += weight * horizon->Mean(steps);
+    auto mean = horizon->Mean(steps);
+    ASSERT_TRUE(mean.ok());
+    horizon_sum += weight * *mean;
   }
   EXPECT_NEAR(expected->expected, sum, 1e-9 * sum);
   EXPECT_NEAR(expected->expected_horizon, horizon_sum, 1e-9 * horizon_sum);
 }
 
+// Enumeration against the test's own sum over outcomes with the whole-map reference evaluator;
+// and Jensen: the P_L-weighted information's U is below the expectation.
 TEST(ExpectedPathUncertaintyTest, EnumerationIsTheExpectationOverOutcomes) {
   PathSetup s = MakeSetup(0.35);
   const std::vector<EdgeInformation> edges = PathBack(s, 2, 1);

@@ -245,6 +245,56 @@ TEST(HorizonUtilityTest, FollowsThePolicyForItsLengthAndStopsAtTheSurveysEnd) {
   EXPECT_EQ(*nothing, 0.0);
 }
 
+// A policy that turns: the steps keep its corner (a repeated one is skipped), the clip falls in
+// the second leg, and Ū_H weights each step by its length: the 6 × 6 recursion against the
+// reference evaluator's U at each step's end, weighted by hand.
+TEST(HorizonUtilityTest, AcrossACornerEachStepIsWeightedByItsLength) {
+  auto fixture = MakeSurveyFixture();
+  PlanningProblem& problem = fixture->problem;
+  const Pose3& last = problem.lookahead.back();
+  const Eigen::Vector3d corner = last.translation + Eigen::Vector3d(0.0, 1.0, 0.0);
+  const Eigen::Quaterniond turned(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()));
+  problem.after_lookahead = std::vector<Pose3>{
+      Pose3(corner, last.rotation), Pose3(corner, last.rotation),
+      Pose3(corner + Eigen::Vector3d(-4.0, 0.0, 0.0), turned)};
+  auto horizon = HorizonUtility::Create(problem, 2.3, UtilityCriterion::kDeterminant);
+  ASSERT_TRUE(horizon.ok()) << horizon.status().ToString();
+  const std::vector<EdgeInformation>& steps = horizon->steps();
+  ASSERT_EQ(steps.size(), 5u);  // 1 m in two steps, then 1.3 m in three
+  EXPECT_NEAR((steps[1].poses.back().translation - corner).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(steps[2].length, 1.3 / 3.0, 1e-12);
+  EXPECT_NEAR(steps.back().poses.back().translation.x(), corner.x() - 1.3, 1e-12);
+  // The rotation at the clip is the slerp of the leg's, 1.3 m of 4.
+  EXPECT_NEAR(Eigen::AngleAxisd(steps.back().poses.back().rotation * last.rotation.inverse()).angle(),
+              0.5 * 1.3 / 4.0, 1e-9);
+
+  const Evaluation e = MakeEvaluation(problem);
+  auto along = e.reference->EvaluatePrefixes(
+      [&] {
+        std::vector<const EdgeInformation*> whole = Pointers(e.lookahead);
+        for (const EdgeInformation& step : steps) whole.push_back(&step);
+        return whole;
+      }(),
+      e.lookahead.size());
+  ASSERT_TRUE(along.ok()) << along.status().ToString();
+  ASSERT_EQ(along->size(), steps.size() + 1);
+  double weighted = 0.0;
+  for (size_t k = 0; k < steps.size(); ++k) weighted += steps[k].length * (*along)[k + 1].uncertainty;
+  weighted /= 2.3;
+  auto mean = horizon->MeanUncertainty(along->front().covariance);
+  ASSERT_TRUE(mean.ok());
+  EXPECT_NEAR(*mean, weighted, 1e-9 * weighted);
+  auto wrong = horizon->Mean({1.0});
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_EQ(wrong.status().code(), StatusCode::kInvalidArgument);
+
+  problem.after_lookahead->back().translation.x() = std::nan("");
+  auto bad = HorizonUtility::Create(problem, 2.3, UtilityCriterion::kDeterminant);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("after_lookahead[2]"), std::string::npos)
+      << bad.status().message();
+}
+
 TEST(HorizonUtilityTest, PlanningProblemRefusesARepeatedPoseAfterTheLookahead) {
   auto fixture = MakeSurveyFixture();
   PlanningProblem& problem = fixture->problem;

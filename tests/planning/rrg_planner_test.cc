@@ -360,6 +360,7 @@ TEST(RrgPlannerTest, AHorizonAlongThePolicyExpectsItsRegistrations) {
   PlanningProblem& problem = fixture->problem;
   RrgPlannerOptions options = NearThresholdOptions(problem);
   options.horizon_length = 3.0;
+  options.alpha = 1.0;  // distance is free: a revisit that lowers Ū_H at all is taken
   auto straight = Plan(options, problem, 10);
   ASSERT_TRUE(straight.ok()) << straight.status().ToString();
   // The straight line continues the look-ahead's last step (−x), over the salient keyframes.
@@ -375,6 +376,7 @@ TEST(RrgPlannerTest, AHorizonAlongThePolicyExpectsItsRegistrations) {
     results[evaluator == RrgPlannerOptions::Evaluator::kReduced ? 0 : 1] = *result;
   }
   EXPECT_EQ(results[0].action, results[1].action);
+  EXPECT_EQ(results[0].action, PlanAction::kRevisit);  // a path off the chain, scored along it
   EXPECT_NEAR(results[0].explore_horizon_uncertainty, results[1].explore_horizon_uncertainty,
               1e-9 * results[1].explore_horizon_uncertainty);
   EXPECT_NEAR(results[0].horizon_uncertainty, results[1].horizon_uncertainty,

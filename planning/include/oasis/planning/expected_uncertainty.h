@@ -46,13 +46,18 @@ struct ExpectedUncertaintyOptions {
 struct ExpectedUncertaintyResult {
   double expected = 0.0;     // E[U] (exact or estimated)
   double expected_horizon = 0.0;  // E[Ū_H] with options.horizon, else 0
-  int uncertain_links = 0;   // registrations with 0 < P_L < 1
-  int evaluations = 0;       // outcomes evaluated
-  bool exact = false;        // enumerated
+  int uncertain_links = 0;   // the path's registrations with 0 < P_L < 1
+  int horizon_uncertain_links = 0;  // the horizon's own (a horizon along the policy)
+  int evaluations = 0;       // outcomes evaluated, for E[U] and E[Ū_H]
+  bool exact = false;        // E[U] enumerated
+  bool horizon_exact = false;  // E[Ū_H] enumerated
 };
 
 // E[U] of the path (its edges, in order, from the current keyframe) for `problem`, the problem the
-// edges were computed for. Errors of the evaluator and of re-assembling the edges are passed on.
+// edges were computed for, and E[Ū_H] with a horizon. E[U] is over the path's registrations
+// only: when the horizon expects registrations of its own, E[Ū_H] is a second expectation, over
+// the path's and the horizon's together. Errors of the evaluator and of re-assembling the edges
+// are passed on.
 StatusOr<ExpectedUncertaintyResult> ExpectedPathUncertainty(
     const PathEvaluator& evaluator, const std::vector<const EdgeInformation*>& path,
     const PlanningProblem& problem, const ExpectedUncertaintyOptions& options = {});

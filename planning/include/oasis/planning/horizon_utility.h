@@ -45,8 +45,10 @@ class HorizonUtility {
   // The horizon of `length` metres after the problem's look-ahead: along
   // problem.after_lookahead when it is given, with the registrations `proposer` proposes there
   // (null: none), else a straight line without registrations. InvalidArgument for a length that
-  // is not positive and finite; errors of the problem's noise models and of the proposer are
-  // passed on.
+  // is not positive and finite or a pose after the look-ahead that is not finite; errors of the
+  // problem's noise models and of the proposer are passed on. The targets' ages are taken at the
+  // distance along the nominal path: a revisit reaches the horizon later, when its targets are
+  // older (an approximation on the side of fewer registrations; docs/objective.md).
   static StatusOr<HorizonUtility> Create(const PlanningProblem& problem, double length,
                                          UtilityCriterion criterion,
                                          const LinkProposer* proposer = nullptr);
@@ -68,8 +70,9 @@ class HorizonUtility {
   StatusOr<double> MeanAlong(const PathEvaluator& evaluator,
                              const std::vector<const EdgeInformation*>& path,
                              const std::vector<const EdgeInformation*>& steps) const;
-  // Ū_H from the U at the end of each step, in order.
-  double Mean(const std::vector<double>& uncertainties) const;
+  // Ū_H from the U at the end of each step, in order. InvalidArgument unless there is one per
+  // step.
+  StatusOr<double> Mean(const std::vector<double>& uncertainties) const;
 
   // The horizon's steps, one pose each, from the last look-ahead pose.
   const std::vector<EdgeInformation>& steps() const { return steps_; }

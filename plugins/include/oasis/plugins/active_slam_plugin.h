@@ -24,7 +24,8 @@
 //            gain × saliency | saliency = the most salient) [gain],
 //            expected_uncertainty_samples (E[U] over registration outcomes; 0: the P_L-weighted
 //            U, docs/predictions.md) [64], horizon (metres of exploration after a path whose
-//            mean U the objective scores, docs/objective.md; 0: U at the path's end) [0],
+//            mean U the objective scores, along the host's policy when Plan is given it,
+//            docs/objective.md; 0: U at the path's end) [0],
 //            seed [1], warm_start (sample the previous event's
 //            best revisit waypoints first) [false]
 //   budget:  budget_ms [1000] (0: none), iterations [0] (0: none) — at least one must be set
