@@ -23,7 +23,7 @@ double Utility(const Matrix6d& covariance, UtilityCriterion criterion) {
   return std::exp(llt.matrixLLT().diagonal().array().log().sum() / 3.0);
 }
 
-Status CheckPrefixLength(size_t path_size, size_t first) {
+Status PathEvaluator::CheckPrefixLength(size_t path_size, size_t first) {
   if (first <= path_size) return Status::Ok();
   return InvalidArgumentError("prefixes of at least " + std::to_string(first) +
                               " edges asked of a path of " + std::to_string(path_size));

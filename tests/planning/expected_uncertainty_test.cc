@@ -68,6 +68,27 @@ int CountLinks(const std::vector<EdgeInformation>& edges) {
   return links;
 }
 
+// One outcome of the links of `edges`, in order: link i made where bit i of `mask` is set. Its
+// probability goes to *weight.
+std::vector<EdgeInformation> OutcomeEdges(const std::vector<EdgeInformation>& edges, int mask,
+                                          const PlanningProblem& problem, double* weight) {
+  std::vector<EdgeInformation> outcome;
+  *weight = 1.0;
+  int bit = 0;
+  for (const EdgeInformation& edge : edges) {
+    std::vector<bool> made;
+    for (size_t j = 0; j < edge.links.size(); ++j, ++bit) {
+      made.push_back((mask >> bit) & 1);
+      const double p = edge.links[j].link.probability;
+      *weight *= made.back() ? p : 1.0 - p;
+    }
+    auto sampled = EdgeWithOutcomes(edge, made, problem);
+    EXPECT_TRUE(sampled.ok()) << sampled.status().ToString();
+    if (sampled.ok()) outcome.push_back(std::move(sampled).value());
+  }
+  return outcome;
+}
+
 // An edge with every registration made (weight 1) is the edge computed with P_L = 1; with none
 // made, the edge computed without registrations.
 TEST(EdgeWithOutcomesTest, EqualsTheEdgeComputedWithCertainOrNoRegistrations) {
@@ -145,20 +166,9 @@ TEST(ExpectedPathUncertaintyTest, TheHorizonsRegistrationsAreOutcomesToo) {
 
   double sum = 0.0, horizon_sum = 0.0;
   for (int mask = 0; mask < (1 << n); ++mask) {
-    std::vector<EdgeInformation> outcome;
-    double weight = 1.0;
-    int bit = 0;
-    for (const EdgeInformation& edge : all) {
-      std::vector<bool> made;
-      for (size_t j = 0; j < edge.links.size(); ++j, ++bit) {
-        made.push_back((mask >> bit) & 1);
-        const double p = edge.links[j].link.probability;
-        weight *= made.back() ? p : 1.0 - p;
-      }
-      auto sampled = EdgeWithOutcomes(edge, made, problem);
-      ASSERT_TRUE(sampled.ok());
-      outcome.push_back(std::move(sampled).value());
-    }
+    double weight = 0.0;
+    const std::vector<EdgeInformation> outcome = OutcomeEdges(all, mask, problem, &weight);
+    ASSERT_EQ(outcome.size(), all.size());
     auto along = s.reference->EvaluatePrefixes(Pointers(outcome), edges.size());
     ASSERT_TRUE(along.ok());
     sum += weight * along->front().uncertainty;
@@ -196,20 +206,13 @@ TEST(ExpectedPathUncertaintyTest, EnumerationIsTheExpectationOverOutcomes) {
   EXPECT_EQ(expected->evaluations, 1 << n);
 
   double sum = 0.0, horizon_sum = 0.0;
+  for (const EdgeInformation& edge : edges) {
+    for (const ExpectedLink& link : edge.links) ASSERT_EQ(link.link.probability, 0.35);
+  }
   for (int mask = 0; mask < (1 << n); ++mask) {
-    std::vector<EdgeInformation> outcome;
-    double weight = 1.0;
-    int bit = 0;
-    for (const EdgeInformation& edge : edges) {
-      std::vector<bool> made;
-      for (size_t j = 0; j < edge.links.size(); ++j, ++bit) {
-        made.push_back((mask >> bit) & 1);
-        weight *= made.back() ? 0.35 : 0.65;
-      }
-      auto sampled = EdgeWithOutcomes(edge, made, problem);
-      ASSERT_TRUE(sampled.ok());
-      outcome.push_back(std::move(sampled).value());
-    }
+    double weight = 0.0;
+    const std::vector<EdgeInformation> outcome = OutcomeEdges(edges, mask, problem, &weight);
+    ASSERT_EQ(outcome.size(), edges.size());
     auto u = s.reference->Evaluate(Pointers(outcome));
     ASSERT_TRUE(u.ok());
     sum += weight * u->uncertainty;

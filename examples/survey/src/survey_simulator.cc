@@ -436,14 +436,15 @@ Status SurveySimulator::Impl::PlanPdn(NodeId current, double uncertainty) {
 // that a chain of straight edges between them follows the policy.
 std::vector<Pose3> SurveySimulator::Impl::NominalPoses(double s_begin, double s_end) const {
   std::vector<Pose3> poses;
-  Eigen::Vector3d previous = policy_.PointAt(s_begin);
+  const Eigen::Vector3d start = policy_.PointAt(s_begin);
+  Eigen::Vector3d previous = start;
   for (const Eigen::Vector3d& corner : policy_.PathBetween(s_begin, s_end)) {
     const double leg = (corner - previous).norm();
     const int pieces = static_cast<int>(std::ceil(leg / scenario_.max_edge - 1e-9));
     for (int k = 1; k <= pieces; ++k) {
       const Eigen::Vector3d point = previous + (corner - previous) * (static_cast<double>(k) / pieces);
       if (!poses.empty() && (point - poses.back().translation).norm() < 0.05) continue;
-      if ((point - policy_.PointAt(s_begin)).norm() < 1e-6) continue;  // no zero-length step
+      if ((point - start).norm() < 1e-6) continue;  // no zero-length step
       poses.emplace_back(point, world_.NominalRotation());
     }
     previous = corner;

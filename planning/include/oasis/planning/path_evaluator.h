@@ -46,10 +46,11 @@ class PathEvaluator {
   // evaluator that extends a state edge by edge overrides it.
   virtual StatusOr<std::vector<PathUncertainty>> EvaluatePrefixes(
       const std::vector<const EdgeInformation*>& path, size_t first) const;
-};
 
-// OK when `first` ≤ `path_size`, else the InvalidArgument EvaluatePrefixes returns.
-Status CheckPrefixLength(size_t path_size, size_t first);
+ protected:
+  // OK when `first` ≤ `path_size`, else the InvalidArgument EvaluatePrefixes returns.
+  static Status CheckPrefixLength(size_t path_size, size_t first);
+};
 
 class ReferencePathEvaluator final : public PathEvaluator {
  public:
