@@ -7,6 +7,7 @@
 #include <optional>
 #include <utility>
 
+#include "oasis/core/number_text.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/factor_information.h"
 #include "oasis/planning/link_calibration.h"
@@ -91,6 +92,16 @@ StatusOr<std::optional<double>> LinkProposer::InformationGain(int target,
   return std::optional<double>(0.5 * std::log(std::max(M.determinant(), 1.0)));
 }
 
+StatusOr<double> LinkProposer::OracleProbability(const Pose3& virtual_pose, NodeId target) const {
+  const double probability = problem_->link_oracle(virtual_pose.translation, target);
+  if (!(probability >= 0.0 && probability <= 1.0)) {
+    return InvalidArgumentError(
+        "PlanningProblem.link_oracle must give a probability in [0, 1], got " +
+        ExactNumber(probability) + " for keyframe " + std::to_string(target));
+  }
+  return probability;
+}
+
 StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_pose,
                                                           double* faint_probability,
                                                           double path_distance) const {
@@ -119,11 +130,17 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
   for (int target : keyframes_->WithinRadius(virtual_pose.translation, problem_->footprint_radius)) {
     if (snapshot.metadata(target).time > latest_target_time) continue;  // too recent (NaN passes)
     const double target_saliency = TargetSaliency(snapshot, target);
-    OASIS_ASSIGN_OR_RETURN(double probability,
-                           problem_->link_model->LinkProbability(target_saliency, predicted.mean,
-                                                                 predicted.variance));
-    if (problem_->link_calibration != nullptr) {
-      probability = problem_->link_calibration->Calibrate(probability, relative_variance);
+    double probability;
+    if (problem_->link_oracle) {
+      OASIS_ASSIGN_OR_RETURN(probability,
+                             OracleProbability(virtual_pose, snapshot.node_id(target)));
+    } else {
+      OASIS_ASSIGN_OR_RETURN(probability,
+                             problem_->link_model->LinkProbability(target_saliency, predicted.mean,
+                                                                   predicted.variance));
+      if (problem_->link_calibration != nullptr) {
+        probability = problem_->link_calibration->Calibrate(probability, relative_variance);
+      }
     }
     if (probability == 0.0) continue;
     const double distance = (snapshot.position(target) - virtual_pose.translation).norm();

@@ -187,6 +187,11 @@ Status ActiveSlamPlugin::OnSnapshot(std::shared_ptr<const InformationSnapshot> s
         FitSaliencyGpHyperparameters(settings_.gp, positions, saliency, SaliencyGpFitOptions{});
     if (fitted.ok()) {
       fitted_gp_options_ = *std::move(fitted);
+      VLOG(1) << "active_slam: snapshot " << snapshot->revision() << ": GP fitted to "
+              << positions.size() << " keyframes: l " << fitted_gp_options_.length_scale
+              << " rho " << fitted_gp_options_.cross_track_length_ratio << " sigma0 "
+              << fitted_gp_options_.signal_variance << " noise "
+              << fitted_gp_options_.noise_variance;
     } else {
       LOG(WARNING) << "active_slam: snapshot " << snapshot->revision()
                    << ": the saliency GP keeps its hyperparameters: " << fitted.status().ToString();
@@ -243,20 +248,23 @@ Status ActiveSlamPlugin::RecordRegistrationAttempt(const RegistrationAttempt& at
   // The prediction first, from the models as they stand before this outcome.
   double predicted = std::nan("");
   double relative_variance = std::nan("");
+  SaliencyPrediction at_virtual{std::nan(""), std::nan("")};
   // (A saliency out of range is refused by RecordAttempt below, before anything is recorded.)
   if (saliency_ != nullptr && attempt.position.allFinite()) {
-    OASIS_ASSIGN_OR_RETURN(const SaliencyPrediction at,
-                           PredictSaliency(attempt.position, &relative_variance));
-    OASIS_ASSIGN_OR_RETURN(predicted, link_model_->LinkProbability(attempt.target_saliency,
-                                                                   at.mean, at.variance));
+    OASIS_ASSIGN_OR_RETURN(at_virtual, PredictSaliency(attempt.position, &relative_variance));
+    OASIS_ASSIGN_OR_RETURN(predicted, link_model_->LinkProbability(
+                                          attempt.target_saliency, at_virtual.mean,
+                                          at_virtual.variance));
   }
   OASIS_RETURN_IF_ERROR(
       link_model_->RecordAttempt(attempt.target_saliency, attempt.virtual_saliency, attempt.success));
   if (std::isnan(predicted)) return Status::Ok();
   const double calibrated = link_calibration_->Calibrate(predicted, relative_variance);
   VLOG(2) << "active_slam: attempt S_t " << attempt.target_saliency << " S_v "
-          << attempt.virtual_saliency << " relative variance " << relative_variance << " P_L "
-          << predicted << " calibrated " << calibrated << " success " << attempt.success;
+          << attempt.virtual_saliency << " at " << attempt.position.transpose()
+          << " predicted saliency mean " << at_virtual.mean << " variance " << at_virtual.variance
+          << " relative variance " << relative_variance << " P_L " << predicted << " calibrated "
+          << calibrated << " success " << attempt.success;
   OASIS_RETURN_IF_ERROR(link_reliability_.Add(calibrated, attempt.success));
   return link_calibration_->Record(predicted, attempt.success, relative_variance);
 }
@@ -309,6 +317,7 @@ StatusOr<PlanningProblem> ActiveSlamPlugin::MakeProblem(
   problem.saliency = saliency_;
   problem.link_model = link_model_;
   problem.link_calibration = link_calibration_;
+  problem.link_oracle = link_oracle_;
   if (settings_.calibrate_saliency) problem.saliency_calibration = saliency_calibration_;
   problem.T_v_c = settings_.T_v_c;
   problem.footprint_radius = settings_.footprint;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <utility>
 
@@ -26,6 +27,13 @@ std::vector<int> ProposedTargets(const PlanningProblem& problem, const Pose3& po
   std::vector<int> targets;
   for (const ProposedLink& link : *links) targets.push_back(link.target_index);
   return targets;
+}
+
+// Every link proposed for `pose`: no count or probability limit.
+StatusOr<std::vector<ProposedLink>> ProposeAll(const PlanningProblem& problem, const Pose3& pose) {
+  OASIS_ASSIGN_OR_RETURN(CovarianceRecovery covariance, CovarianceRecovery::Create(problem.snapshot));
+  OASIS_ASSIGN_OR_RETURN(LinkProposer proposer, LinkProposer::Create(&problem, &covariance, 1000, 0.0));
+  return proposer.Propose(pose);
 }
 
 std::vector<int> Sorted(std::vector<int> values) {
@@ -235,11 +243,7 @@ TEST(LinkProposerTest, ProbabilitiesAreTakenOverTheRecalibratedSaliency) {
   ASSERT_LT(calibrated.mean, raw.mean - 0.2) << "the check below would prove little";
   problem.saliency_calibration = calibration;
 
-  auto covariance = CovarianceRecovery::Create(problem.snapshot);
-  ASSERT_TRUE(covariance.ok());
-  auto proposer = LinkProposer::Create(&problem, &*covariance, 1000, 0.0);
-  ASSERT_TRUE(proposer.ok());
-  auto links = proposer->Propose(age_case.pose);
+  auto links = ProposeAll(problem, age_case.pose);
   ASSERT_TRUE(links.ok());
   ASSERT_FALSE(links->empty());
   int lowered = 0;
@@ -251,6 +255,49 @@ TEST(LinkProposerTest, ProbabilitiesAreTakenOverTheRecalibratedSaliency) {
     lowered += expected < *problem.link_model->LinkProbability(target, raw.mean, raw.variance);
   }
   EXPECT_GT(lowered, 0);
+}
+
+// With a link oracle every registration takes the oracle's probability, whatever the learned
+// models say; a target the oracle rules out (0) is no candidate.
+TEST(LinkProposerTest, AnOracleReplacesTheLearnedProbabilities) {
+  AgeCase age_case;
+  PlanningProblem& problem = age_case.problem;
+  const std::vector<int> learned = Sorted(ProposedTargets(problem, age_case.pose));
+  ASSERT_GE(learned.size(), 2u) << "the check below would prove little";
+  const InformationSnapshot& snapshot = *problem.snapshot;
+  // Odd node ids never register; even ones with a probability that depends on id and place.
+  const auto oracle = [](const Eigen::Vector3d& position, NodeId target) {
+    return target % 2 == 1 ? 0.0 : 0.2 + 0.5 / (1.0 + target + std::abs(position.x()));
+  };
+  problem.link_oracle = oracle;
+  auto links = ProposeAll(problem, age_case.pose);
+  ASSERT_TRUE(links.ok()) << links.status().message();
+  ASSERT_FALSE(links->empty());
+  std::vector<int> targets;
+  for (const ProposedLink& link : *links) {
+    const NodeId id = snapshot.node_id(link.target_index);
+    EXPECT_EQ(id % 2, 0) << "node " << id;
+    EXPECT_EQ(link.probability, oracle(age_case.pose.translation, id)) << "node " << id;
+    targets.push_back(link.target_index);
+  }
+  std::vector<int> even;
+  for (int target : learned) {
+    if (snapshot.node_id(target) % 2 == 0) even.push_back(target);
+  }
+  EXPECT_EQ(Sorted(targets), even);
+}
+
+TEST(LinkProposerTest, AnOracleOutsideTheUnitIntervalIsRefusedByKeyframe) {
+  AgeCase age_case;
+  PlanningProblem& problem = age_case.problem;
+  problem.link_oracle = [](const Eigen::Vector3d&, NodeId) { return 1.5; };
+  auto links = ProposeAll(problem, age_case.pose);
+  ASSERT_FALSE(links.ok());
+  EXPECT_EQ(links.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(links.status().message().find("link_oracle"), std::string::npos)
+      << links.status().message();
+  EXPECT_NE(links.status().message().find("1.5 for keyframe"), std::string::npos)
+      << links.status().message();
 }
 
 TEST(LinkProposerTest, NegativeMinimumAgeIsRefused) {

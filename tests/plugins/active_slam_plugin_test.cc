@@ -95,6 +95,40 @@ TEST(ActiveSlamPluginTest, PassesThePolicyAfterTheLookaheadToTheHorizon) {
   ASSERT_TRUE(plugin.Stop().ok());
 }
 
+// A link oracle set on the plugin reaches every later plan: with every registration certain to
+// fail the plan expects none, with every one certain to succeed it expects more than the learned
+// models do; cleared, the learned plan comes back.
+TEST(ActiveSlamPluginTest, ALinkOracleReplacesTheLearnedProbabilitiesInItsPlans) {
+  auto fixture = testing::MakeSurveyFixture();
+  ActiveSlamPlugin plugin;
+  ASSERT_TRUE(plugin.Initialize(SmallEventConfig()).ok());
+  ASSERT_TRUE(plugin.Start().ok());
+  ASSERT_TRUE(plugin.OnSnapshot(fixture->problem.snapshot).ok());
+  const NodeId current = fixture->problem.current_node;
+  const std::vector<Pose3>& lookahead = fixture->problem.lookahead;
+  auto learned = plugin.Plan(current, lookahead);
+  ASSERT_TRUE(learned.ok()) << learned.status().ToString();
+  ASSERT_GT(learned->expected_registrations, 0.0) << "the checks below would prove little";
+
+  plugin.SetLinkOracle([](const Eigen::Vector3d&, NodeId) { return 0.0; });
+  auto never = plugin.Plan(current, lookahead);
+  ASSERT_TRUE(never.ok()) << never.status().ToString();
+  EXPECT_EQ(never->expected_registrations, 0.0);
+  EXPECT_EQ(never->action, PlanAction::kExplore);
+
+  plugin.SetLinkOracle([](const Eigen::Vector3d&, NodeId) { return 1.0; });
+  auto always = plugin.Plan(current, lookahead);
+  ASSERT_TRUE(always.ok()) << always.status().ToString();
+  EXPECT_GT(always->expected_registrations, learned->expected_registrations);
+
+  plugin.SetLinkOracle(nullptr);
+  auto again = plugin.Plan(current, lookahead);
+  ASSERT_TRUE(again.ok()) << again.status().ToString();
+  EXPECT_EQ(again->expected_registrations, learned->expected_registrations);
+  EXPECT_EQ(again->predicted_uncertainty, learned->predicted_uncertainty);
+  ASSERT_TRUE(plugin.Stop().ok());
+}
+
 // An attempt with the new keyframe's position is scored as a prediction before it is learned:
 // the P_L the planner would have used there (GP from the latest snapshot, link model and
 // calibration before the outcome) goes into the reliability diagram, the raw P_L into the

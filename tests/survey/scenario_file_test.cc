@@ -68,6 +68,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.false_registration_rate, b.false_registration_rate);
   EXPECT_EQ(a.screen_registrations, b.screen_registrations);
   EXPECT_EQ(a.warm_start, b.warm_start);
+  EXPECT_EQ(a.link_oracle, b.link_oracle);
   EXPECT_EQ(a.horizon, b.horizon);
 }
 
@@ -115,6 +116,7 @@ const char kFullFile[] =
     "false_registration_rate = 0.05\n"
     "screen_registrations = 0\n"
     "warm_start = 1\n"
+    "link_oracle = 1\n"
     "horizon = 12.5\n";
 
 Scenario FullScenario() {
@@ -159,6 +161,7 @@ Scenario FullScenario() {
   s.false_registration_rate = 0.05;
   s.screen_registrations = 0;
   s.warm_start = 1;
+  s.link_oracle = 1;
   s.horizon = 12.5;
   return s;
 }

@@ -101,6 +101,7 @@ Status Scenario::Validate() const {
       .Check("budget_ms", budget_ms, budget_ms >= 0.0, ">= 0")
       .Check("gp_refit_every", gp_refit_every, gp_refit_every >= 1, ">= 1")
       .Check("warm_start", warm_start, warm_start == 0 || warm_start == 1, "0 or 1")
+      .Check("link_oracle", link_oracle, link_oracle == 0 || link_oracle == 1, "0 or 1")
       .Check("horizon", HorizonLength(), HorizonLength() >= 0.0 && std::isfinite(HorizonLength()),
              "finite and >= 0");
   for (int i = 0; i < 6; ++i) {

@@ -82,6 +82,7 @@ const std::vector<Key>& Keys() {
       Real("budget_ms", &Scenario::budget_ms),
       Integer("gp_refit_every", &Scenario::gp_refit_every),
       Integer("warm_start", &Scenario::warm_start),
+      Integer("link_oracle", &Scenario::link_oracle),
       Special("horizon", KeyType::kHorizon),
   };
   return keys;

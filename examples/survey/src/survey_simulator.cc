@@ -177,6 +177,17 @@ Status SurveySimulator::Impl::SetUpPlugin() {
   OASIS_RETURN_IF_ERROR(host_.StartAll());
   plugin_ = host_.Find<ActiveSlamPlugin>(ActiveSlamPlugin::kName);
   if (plugin_ == nullptr) return InternalError("the active SLAM plugin is missing from the host");
+  if (s.link_oracle == 1) {
+    // The true model at the true saliencies: the target's at its true position, the virtual
+    // pose's where the planner means to be (it has no true position yet).
+    plugin_->SetLinkOracle([this](const Eigen::Vector3d& virtual_position, NodeId target) {
+      if (target < 0 || target >= static_cast<NodeId>(true_poses_.size())) return std::nan("");
+      const Eigen::Vector2d at_virtual = world_.ChartOf(virtual_position);
+      const Eigen::Vector2d at_target = world_.ChartOf(true_poses_[target].translation);
+      return world_.RegistrationProbability(world_.TrueSaliency(at_virtual.x(), at_virtual.y()),
+                                            world_.TrueSaliency(at_target.x(), at_target.y()));
+    });
+  }
   return Status::Ok();
 }
 

@@ -81,6 +81,9 @@ class LinkProposer {
   // ½ log|I + J Σ Jᵀ| of a registration from `target` to the virtual pose; empty when the two
   // have no baseline (nothing a registration could measure).
   StatusOr<std::optional<double>> InformationGain(int target, const Pose3& virtual_pose) const;
+  // PlanningProblem::link_oracle's probability, InvalidArgument naming the keyframe when it is not
+  // in [0, 1].
+  StatusOr<double> OracleProbability(const Pose3& virtual_pose, NodeId target) const;
 
   const PlanningProblem* problem_;
   const CovarianceRecovery* covariance_;

@@ -3,6 +3,7 @@
 // and the noise models the virtual measurements are given (METHOD §5–6).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -58,6 +59,16 @@ struct PlanningProblem {
   // Maps the link model's P_L to the probability the planner uses (LinkCalibration, fitted to the
   // outcomes so far); null: P_L as the link model gives it.
   std::shared_ptr<const LinkCalibration> link_calibration;
+  // For studies of the planner's decisions, not for vehicles: the probability that a registration
+  // of a virtual pose at `virtual_position` (the planner's estimate, world frame) with the
+  // snapshot's keyframe `target` succeeds. When set, it replaces the learned P_L (the saliency GP,
+  // the link model and both calibrations) of every registration the link proposer considers,
+  // along candidate paths and along the horizon. The survey simulator sets it from its true
+  // registration model (scenario key `link_oracle`), which bounds what better predictions could
+  // buy the planner (docs/tradeoff.md). It must return a probability in [0, 1]. Empty (the
+  // default): P_L is learned.
+  using LinkOracle = std::function<double(const Eigen::Vector3d& virtual_position, NodeId target)>;
+  LinkOracle link_oracle;
 
   Pose3 T_v_c;  // camera in vehicle (the extrinsic)
   // A past keyframe can register with a virtual pose when their positions are closer than this

@@ -53,6 +53,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "oasis/planning/link_calibration.h"
@@ -100,6 +101,11 @@ class ActiveSlamPlugin final : public Plugin {
   StatusOr<SaliencyPrediction> PredictSaliency(const Eigen::Vector3d& position,
                                                double* relative_variance) const;
 
+  // For studies, not for vehicles: every later plan takes its registration probabilities from
+  // `oracle` instead of the learned models (PlanningProblem::link_oracle); empty restores them.
+  // The models still learn, and the reliability diagram still scores their predictions.
+  void SetLinkOracle(PlanningProblem::LinkOracle oracle) { link_oracle_ = std::move(oracle); }
+
   const LinkModel& link_model() const { return *link_model_; }
   const LinkCalibration& link_calibration() const { return *link_calibration_; }
   const SaliencyCalibration& saliency_calibration() const { return *saliency_calibration_; }
@@ -146,6 +152,7 @@ class ActiveSlamPlugin final : public Plugin {
   std::shared_ptr<SaliencyCalibration> saliency_calibration_ =
       std::make_shared<SaliencyCalibration>();
   ProbabilityBins link_reliability_;
+  PlanningProblem::LinkOracle link_oracle_;
   std::shared_ptr<const SaliencyGp> saliency_;
   std::shared_ptr<const InformationSnapshot> snapshot_;
   std::vector<Eigen::Vector3d> previous_best_revisit_;  // the last event's, for warm_start

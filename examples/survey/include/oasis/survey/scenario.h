@@ -116,6 +116,10 @@ struct Scenario {
   std::optional<double> horizon;
   // 1: each event samples the previous event's best revisit first (PlanningProblem::first_samples).
   int warm_start = 0;              // 0 or 1
+  // 1: the planner takes every registration probability from the scenario's true registration
+  // model at the true saliencies, instead of learning it (PlanningProblem::link_oracle): a study
+  // of how much better predictions could buy. 0 or 1.
+  int link_oracle = 0;
 
   // The chart's tracklines: their v coordinates (0, Δh, … ≤ length_v + 1e-9).
   std::vector<double> TracklineOffsets() const;
