@@ -15,7 +15,9 @@
 // side's once-per-event work included: for the fast side the snapshot's factorization and the
 // keyframes' prior covariances), the largest relative difference in U, the state's bytes per
 // candidate and the peak resident memory after the fast side. The roadmap's edges (link
-// proposals and their information) are common to both and not counted.
+// proposals and their information) are common to both and not counted. With --horizon (default
+// 10 m) every candidate is also scored by the horizon objective (docs/objective.md), Ū_H from its
+// state, and the first few of the reference's sample are scored again by the reference.
 //
 // Pin OPENBLAS_NUM_THREADS=1 (CHOLMOD calls BLAS); scripts/bench_planning does.
 #include <gflags/gflags.h>
@@ -28,6 +30,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -42,6 +45,7 @@
 #include "oasis/factors/depth_factor.h"
 #include "oasis/planning/camera_mount.h"
 #include "oasis/planning/edge_information.h"
+#include "oasis/planning/horizon_utility.h"
 #include "oasis/planning/link_model.h"
 #include "oasis/planning/link_proposal.h"
 #include "oasis/planning/path_evaluator.h"
@@ -61,6 +65,9 @@ DEFINE_double(planner_budget_ms, 1000.0,
               "a whole planning event (RrgPlanner) is also run on each graph with this budget; "
               "0 skips it");
 DEFINE_int32(seed, 1, "seed of the graph's noise and of the candidate tree");
+DEFINE_double(horizon, 10.0,
+              "metres of horizon scored after every candidate (docs/objective.md), back across the "
+              "salient strip over the older tracklines; 0: none");
 DEFINE_string(json, "", "write the table here (JSON)");
 
 namespace oasis::benchmarks {
@@ -71,6 +78,7 @@ constexpr int kPosesPerTrackline = 100;
 constexpr double kKeyframeSpacing = 0.5;
 constexpr double kTracklineSpacing = 2.0;
 constexpr double kDepth = -5.0;
+constexpr int kHorizonReferenceChecks = 3;  // candidates whose Ū_H the reference recomputes
 constexpr int kMaxDepth = 5;            // edges per candidate
 constexpr int kBranching = 4;           // children per candidate, at most
 
@@ -266,7 +274,25 @@ struct Row {
   double ratio = 0.0;
   double event_ratio = 0.0;             // for FLAGS_candidates candidates, once-per-event work in
   double max_rel_error = 0.0;
+  int horizon_steps = 0;                // the horizon (--horizon): its steps,
+  double horizon_registrations = 0.0;   // … the registrations modelled along it (Σ P_L),
+  double horizon_ms = 0.0;              // … Ū_H per candidate from its state (MeanAfter),
+  double horizon_max_rel_error = 0.0;   // … against the reference (MeanAlong), same sample
 };
+
+// The horizon of --horizon metres after the look-ahead: back across the salient strip (x = 0.5)
+// over the older tracklines, whose salient keyframes its steps register with.
+StatusOr<HorizonUtility> MakeHorizon(const PlanningProblem& problem, const LinkProposer& proposer) {
+  PlanningProblem with_policy = problem;
+  const Pose3& end = problem.lookahead.back();
+  std::vector<Pose3> policy;
+  for (double s = kKeyframeSpacing; s <= FLAGS_horizon + 1e-9; s += kKeyframeSpacing) {
+    policy.emplace_back(end.translation + Eigen::Vector3d(0.5, -s, 0.0), end.rotation);
+  }
+  with_policy.after_lookahead = std::move(policy);
+  return HorizonUtility::Create(with_policy, FLAGS_horizon, UtilityCriterion::kDeterminant,
+                                &proposer);
+}
 
 // A whole planning event on the graph, as the robot would run it: the planner factorizes the
 // snapshot, grows its roadmap and evaluates candidates (with the reduced evaluator) for the budget.
@@ -362,9 +388,26 @@ StatusOr<Row> Measure(int num_poses) {
   row.keyframes_in_state /= row.candidates;
   row.virtual_poses /= row.candidates;
   row.expected_registrations /= row.candidates;
-  states.clear();
   std::fprintf(stderr, "[%d poses]   %.4f ms per candidate; reference side...\n", num_poses,
                row.fast_ms);
+
+  // The horizon after every candidate, from its state, as the planner scores a candidate at the
+  // goal (the steps' keyframe covariances prepared first, as Setup does).
+  std::optional<HorizonUtility> horizon;
+  std::vector<double> fast_horizon(tree.candidates.size());
+  if (FLAGS_horizon > 0.0) {
+    OASIS_ASSIGN_OR_RETURN(horizon, MakeHorizon(problem, proposer));
+    row.horizon_steps = static_cast<int>(horizon->steps().size());
+    for (const EdgeInformation& step : horizon->steps()) {
+      OASIS_RETURN_IF_ERROR(fast.Prepare(step));
+      row.horizon_registrations += step.expected_registrations();
+    }
+    start = Clock::now();
+    for (size_t c = 1; c < tree.candidates.size(); ++c) {
+      OASIS_ASSIGN_OR_RETURN(fast_horizon[c], horizon->MeanAfter(fast, *states[c]));
+    }
+    row.horizon_ms = 1e3 * SecondsSince(start) / row.candidates;
+  }
 
   // The reference: a sample of the deeper candidates, each from scratch, capped.
   start = Clock::now();
@@ -383,7 +426,16 @@ StatusOr<Row> Measure(int num_poses) {
     ++row.naive_compared;
     row.max_rel_error = std::max(
         row.max_rel_error, std::abs(fast_uncertainty[c] - exact.uncertainty) / exact.uncertainty);
+    // Each of the horizon's steps is a factorization of the whole Λ_path on the reference side
+    // (seconds at 100,000 poses), so only the first few are checked.
+    if (horizon.has_value() && row.naive_compared <= kHorizonReferenceChecks) {
+      OASIS_ASSIGN_OR_RETURN(const double exact_horizon,
+                             horizon->MeanAlong(reference, tree.PathOf(c), horizon->step_pointers()));
+      row.horizon_max_rel_error = std::max(
+          row.horizon_max_rel_error, std::abs(fast_horizon[c] - exact_horizon) / exact_horizon);
+    }
   }
+  states.clear();
   row.naive_ms = 1e3 * naive_seconds / row.naive_compared;
   row.ratio = row.naive_ms / row.fast_ms;
   const double event_fast = row.factorization_seconds + row.prepare_seconds +
@@ -452,6 +504,17 @@ int Main() {
               std::to_string(FLAGS_naive_candidates).c_str(), FLAGS_naive_seconds,
               FLAGS_candidates);
   std::printf("(the evaluator's kernels: %s)\n", ReducedPathEvaluator::KernelName());
+  if (FLAGS_horizon > 0.0) {
+    std::printf("\n%8s %8s %8s %12s %14s\n", "poses", "h_steps", "h_E[reg]", "horizon_ms",
+                "h_max_rel_err");
+    for (const Row& r : rows) {
+      std::printf("%8d %8d %8.1f %12.4f %14.1e\n", r.poses, r.horizon_steps,
+                  r.horizon_registrations, r.horizon_ms, r.horizon_max_rel_error);
+    }
+    std::printf("(the horizon objective: %.1f m after every candidate, Ū_H from its state per "
+                "candidate; the error against the reference on the first %d of the naive sample)\n",
+                FLAGS_horizon, kHorizonReferenceChecks);
+  }
   if (rows.size() >= 2) {
     std::printf("fast per-candidate time, largest size / smallest: %.2f\n",
                 rows.back().fast_ms / rows.front().fast_ms);
@@ -487,6 +550,10 @@ int Main() {
           .Key("planner_candidates_propagated").Int(r.planner_candidates)
           .Key("planner_iterations").Int(r.planner_iterations)
           .Key("planner_peak_rss_mb").Double(r.planner_peak_rss_mb)
+          .Key("horizon_steps").Int(r.horizon_steps)
+          .Key("horizon_expected_registrations").Double(r.horizon_registrations)
+          .Key("horizon_ms").Double(r.horizon_ms)
+          .Key("horizon_max_rel_error").Double(r.horizon_max_rel_error)
           .EndObject();
     }
     json.EndArray().EndObject();

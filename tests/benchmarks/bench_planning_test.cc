@@ -25,6 +25,11 @@ TEST(BenchCandidateEvalTest, SmallGraphsAgreeWithTheReference) {
   EXPECT_GT(testing::JsonNumber(table, "naive_ms"), 0.0) << table;
   EXPECT_GT(testing::JsonNumber(table, "fast_ms"), 0.0) << table;
   EXPECT_GT(testing::JsonNumber(table, "expected_registrations_per_candidate"), 1.0) << table;
+  // The horizon after every candidate, with registrations along it, agrees with the reference.
+  EXPECT_GT(testing::JsonNumber(table, "horizon_steps"), 10.0) << table;
+  EXPECT_GT(testing::JsonNumber(table, "horizon_expected_registrations"), 1.0) << table;
+  EXPECT_GT(testing::JsonNumber(table, "horizon_ms"), 0.0) << table;
+  EXPECT_LE(testing::JsonNumber(table, "horizon_max_rel_error"), 1e-9) << table;
 }
 
 TEST(BenchCandidateEvalTest, RefusesASizeThatIsNotWholeTracklinePairs) {
