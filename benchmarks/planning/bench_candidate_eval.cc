@@ -78,9 +78,9 @@ constexpr int kPosesPerTrackline = 100;
 constexpr double kKeyframeSpacing = 0.5;
 constexpr double kTracklineSpacing = 2.0;
 constexpr double kDepth = -5.0;
-constexpr int kHorizonReferenceChecks = 3;  // candidates whose Ū_H the reference recomputes
 constexpr int kMaxDepth = 5;            // edges per candidate
 constexpr int kBranching = 4;           // children per candidate, at most
+constexpr int kHorizonReferenceChecks = 3;  // candidates whose Ū_H the reference scores again
 
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -280,8 +280,9 @@ struct Row {
   double horizon_max_rel_error = 0.0;   // … against the reference (MeanAlong), same sample
 };
 
-// The horizon of --horizon metres after the look-ahead: back across the salient strip (x = 0.5)
-// over the older tracklines, whose salient keyframes its steps register with.
+// The horizon of --horizon metres after the look-ahead: back across the salient strip, 0.5 m
+// along-track from the look-ahead's end (which is at x = 0), over the older tracklines, whose
+// salient keyframes its steps register with.
 StatusOr<HorizonUtility> MakeHorizon(const PlanningProblem& problem, const LinkProposer& proposer) {
   PlanningProblem with_policy = problem;
   const Pose3& end = problem.lookahead.back();
@@ -388,8 +389,7 @@ StatusOr<Row> Measure(int num_poses) {
   row.keyframes_in_state /= row.candidates;
   row.virtual_poses /= row.candidates;
   row.expected_registrations /= row.candidates;
-  std::fprintf(stderr, "[%d poses]   %.4f ms per candidate; reference side...\n", num_poses,
-               row.fast_ms);
+  std::fprintf(stderr, "[%d poses]   %.4f ms per candidate\n", num_poses, row.fast_ms);
 
   // The horizon after every candidate, from its state, as the planner scores a candidate at the
   // goal (the steps' keyframe covariances prepared first, as Setup does).
@@ -402,12 +402,18 @@ StatusOr<Row> Measure(int num_poses) {
       OASIS_RETURN_IF_ERROR(fast.Prepare(step));
       row.horizon_registrations += step.expected_registrations();
     }
-    start = Clock::now();
-    for (size_t c = 1; c < tree.candidates.size(); ++c) {
-      OASIS_ASSIGN_OR_RETURN(fast_horizon[c], horizon->MeanAfter(fast, *states[c]));
+    row.horizon_ms = std::numeric_limits<double>::infinity();
+    for (int pass = 0; pass < std::max(1, FLAGS_fast_repeats); ++pass) {  // as the fast side
+      start = Clock::now();
+      for (size_t c = 1; c < tree.candidates.size(); ++c) {
+        OASIS_ASSIGN_OR_RETURN(fast_horizon[c], horizon->MeanAfter(fast, *states[c]));
+      }
+      row.horizon_ms = std::min(row.horizon_ms, 1e3 * SecondsSince(start) / row.candidates);
     }
-    row.horizon_ms = 1e3 * SecondsSince(start) / row.candidates;
+    std::fprintf(stderr, "[%d poses]   horizon: %.4f ms per candidate\n", num_poses,
+                 row.horizon_ms);
   }
+  std::fprintf(stderr, "[%d poses]   reference side...\n", num_poses);
 
   // The reference: a sample of the deeper candidates, each from scratch, capped.
   start = Clock::now();
@@ -467,6 +473,10 @@ int Main() {
   if (sizes.empty()) return 1;
   if (FLAGS_candidates < 1 || FLAGS_naive_candidates < 1) {
     std::fprintf(stderr, "--candidates and --naive_candidates must be >= 1\n");
+    return 1;
+  }
+  if (!(FLAGS_horizon >= 0.0 && std::isfinite(FLAGS_horizon))) {
+    std::fprintf(stderr, "--horizon must be finite and >= 0, got %g\n", FLAGS_horizon);
     return 1;
   }
   std::vector<Row> rows;

@@ -95,9 +95,12 @@ StatusOr<std::optional<double>> LinkProposer::InformationGain(int target,
 StatusOr<double> LinkProposer::OracleProbability(const Pose3& virtual_pose, NodeId target) const {
   const double probability = problem_->link_oracle(virtual_pose.translation, target);
   if (!(probability >= 0.0 && probability <= 1.0)) {
+    const Eigen::Vector3d& at = virtual_pose.translation;
     return InvalidArgumentError(
         "PlanningProblem.link_oracle must give a probability in [0, 1], got " +
-        ExactNumber(probability) + " for keyframe " + std::to_string(target));
+        ExactNumber(probability) + " for keyframe " + std::to_string(target) +
+        " from a virtual pose at (" + ExactNumber(at.x()) + ", " + ExactNumber(at.y()) + ", " +
+        ExactNumber(at.z()) + ")");
   }
   return probability;
 }
@@ -106,11 +109,15 @@ StatusOr<std::vector<ProposedLink>> LinkProposer::Propose(const Pose3& virtual_p
                                                           double* faint_probability,
                                                           double path_distance) const {
   const InformationSnapshot& snapshot = *problem_->snapshot;
-  OASIS_ASSIGN_OR_RETURN(SaliencyPrediction predicted,
-                         problem_->saliency->Predict(virtual_pose.translation));
-  const double relative_variance = problem_->saliency->RelativeVariance(predicted);
-  if (problem_->saliency_calibration != nullptr) {
-    predicted = problem_->saliency_calibration->Calibrate(predicted, relative_variance);
+  // The virtual image's saliency, as the learned P_L needs it (an oracle needs none).
+  SaliencyPrediction predicted;
+  double relative_variance = 1.0;
+  if (!problem_->link_oracle) {
+    OASIS_ASSIGN_OR_RETURN(predicted, problem_->saliency->Predict(virtual_pose.translation));
+    relative_variance = problem_->saliency->RelativeVariance(predicted);
+    if (problem_->saliency_calibration != nullptr) {
+      predicted = problem_->saliency_calibration->Calibrate(predicted, relative_variance);
+    }
   }
   // When the robot is at the virtual pose: it travels its path, and at least the straight line.
   const double straight_line = (virtual_pose.translation - current_position_).norm();

@@ -188,10 +188,10 @@ Status ActiveSlamPlugin::OnSnapshot(std::shared_ptr<const InformationSnapshot> s
     if (fitted.ok()) {
       fitted_gp_options_ = *std::move(fitted);
       VLOG(1) << "active_slam: snapshot " << snapshot->revision() << ": GP fitted to "
-              << positions.size() << " keyframes: l " << fitted_gp_options_.length_scale
-              << " rho " << fitted_gp_options_.cross_track_length_ratio << " sigma0 "
-              << fitted_gp_options_.signal_variance << " noise "
-              << fitted_gp_options_.noise_variance;
+              << positions.size() << " keyframes: length_scale " << fitted_gp_options_.length_scale
+              << " cross_track_length_ratio " << fitted_gp_options_.cross_track_length_ratio
+              << " signal_variance " << fitted_gp_options_.signal_variance
+              << " noise_variance " << fitted_gp_options_.noise_variance;
     } else {
       LOG(WARNING) << "active_slam: snapshot " << snapshot->revision()
                    << ": the saliency GP keeps its hyperparameters: " << fitted.status().ToString();

@@ -9,6 +9,7 @@
 #include <memory>
 #include <utility>
 
+#include "oasis/core/number_text.h"
 #include "oasis/planning/saliency_calibration.h"
 #include "testing/survey_fixture.h"
 
@@ -31,8 +32,10 @@ std::vector<int> ProposedTargets(const PlanningProblem& problem, const Pose3& po
 
 // Every link proposed for `pose`: no count or probability limit.
 StatusOr<std::vector<ProposedLink>> ProposeAll(const PlanningProblem& problem, const Pose3& pose) {
-  OASIS_ASSIGN_OR_RETURN(CovarianceRecovery covariance, CovarianceRecovery::Create(problem.snapshot));
-  OASIS_ASSIGN_OR_RETURN(LinkProposer proposer, LinkProposer::Create(&problem, &covariance, 1000, 0.0));
+  OASIS_ASSIGN_OR_RETURN(CovarianceRecovery covariance,
+                         CovarianceRecovery::Create(problem.snapshot));
+  OASIS_ASSIGN_OR_RETURN(LinkProposer proposer,
+                         LinkProposer::Create(&problem, &covariance, 1000, 0.0));
   return proposer.Propose(pose);
 }
 
@@ -288,16 +291,19 @@ TEST(LinkProposerTest, AnOracleReplacesTheLearnedProbabilities) {
 }
 
 TEST(LinkProposerTest, AnOracleOutsideTheUnitIntervalIsRefusedByKeyframe) {
-  AgeCase age_case;
-  PlanningProblem& problem = age_case.problem;
-  problem.link_oracle = [](const Eigen::Vector3d&, NodeId) { return 1.5; };
-  auto links = ProposeAll(problem, age_case.pose);
-  ASSERT_FALSE(links.ok());
-  EXPECT_EQ(links.status().code(), StatusCode::kInvalidArgument);
-  EXPECT_NE(links.status().message().find("link_oracle"), std::string::npos)
-      << links.status().message();
-  EXPECT_NE(links.status().message().find("1.5 for keyframe"), std::string::npos)
-      << links.status().message();
+  for (const double bad : {1.5, -0.25, std::nan("")}) {
+    AgeCase age_case;
+    PlanningProblem& problem = age_case.problem;
+    problem.link_oracle = [bad](const Eigen::Vector3d&, NodeId) { return bad; };
+    auto links = ProposeAll(problem, age_case.pose);
+    ASSERT_FALSE(links.ok()) << bad;
+    EXPECT_EQ(links.status().code(), StatusCode::kInvalidArgument);
+    const std::string& message = links.status().message();
+    EXPECT_NE(message.find("link_oracle"), std::string::npos) << message;
+    EXPECT_NE(message.find("got " + ExactNumber(bad) + " for keyframe"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("from a virtual pose at ("), std::string::npos) << message;
+  }
 }
 
 TEST(LinkProposerTest, NegativeMinimumAgeIsRefused) {

@@ -392,6 +392,11 @@ TEST(ScenarioFile, ValidateErrorsComeThrough) {
   EXPECT_NE(parsed.status().message().find("'screen_registrations' must be 0 or 1, got 2"),
             std::string::npos)
       << parsed.status().message();
+  parsed = Parse("link_oracle = 2\n", "bad.scenario");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.status().message().find("'link_oracle' must be 0 or 1, got 2"),
+            std::string::npos)
+      << parsed.status().message();
 
   parsed = Parse("max_edge = 4\n", "bad.scenario");  // near_radius 3 < max_edge
   ASSERT_FALSE(parsed.ok());

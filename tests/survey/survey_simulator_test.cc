@@ -156,6 +156,26 @@ TEST(SurveySimulatorTest, ProposedPlansAtTracklineEndsAndRecordsOutcomes) {
   EXPECT_GE(resolved, 1);
 }
 
+// With link_oracle the scenario's registration model reaches the planner: every event plans (none
+// falls back to exploring), and the registrations the events expect are not the learned models'.
+TEST(SurveySimulatorTest, TheLinkOracleReachesThePlanner) {
+  Scenario scenario = SmallScenario();
+  const SurveyResult learned = Simulate(scenario, Strategy::kProposed, 1);
+  scenario.link_oracle = 1;
+  const SurveyResult oracle = Simulate(scenario, Strategy::kProposed, 1);
+  ASSERT_FALSE(oracle.planning_events.empty());
+  double learned_expected = 0.0, oracle_expected = 0.0;
+  for (const PlanningEventRecord& event : learned.planning_events) {
+    learned_expected += event.expected_registrations;
+  }
+  for (const PlanningEventRecord& event : oracle.planning_events) {
+    EXPECT_EQ(event.fallback_reason, "") << "keyframe " << event.keyframe;
+    oracle_expected += event.expected_registrations;
+  }
+  EXPECT_GT(oracle_expected, 0.0);
+  EXPECT_NE(oracle_expected, learned_expected);
+}
+
 TEST(SurveySimulatorTest, WritesTheSummaryTablesAndPictures) {
   const Scenario scenario = SmallScenario();
   auto simulator = ValueOrDie(SurveySimulator::Create(scenario, Strategy::kProposed, 1));

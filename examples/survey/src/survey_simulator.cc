@@ -482,6 +482,11 @@ Status SurveySimulator::Impl::PlanProposed(NodeId current) {
   event.actual_uncertainty = std::nan("");
   event.actual_length = std::nan("");
   const StatusOr<PlanResult> plan = PlanOnSnapshot(current, lookahead, std::move(after_lookahead));
+  if (!plan.ok() && scenario_.link_oracle == 1) {
+    // A study of the planner's decisions must not be quietly biased by events that explored.
+    return plan.status().WithContext("planning event at keyframe " + std::to_string(current) +
+                                     " with link_oracle = 1");
+  }
   if (!plan.ok()) {
     // The survey goes on exploring; the event says why it could not plan.
     event.action = ToString(PlanAction::kExplore);

@@ -61,12 +61,13 @@ struct PlanningProblem {
   std::shared_ptr<const LinkCalibration> link_calibration;
   // For studies of the planner's decisions, not for vehicles: the probability that a registration
   // of a virtual pose at `virtual_position` (the planner's estimate, world frame) with the
-  // snapshot's keyframe `target` succeeds. When set, it replaces the learned P_L (the saliency GP,
-  // the link model and both calibrations) of every registration the link proposer considers,
-  // along candidate paths and along the horizon. The survey simulator sets it from its true
-  // registration model (scenario key `link_oracle`), which bounds what better predictions could
-  // buy the planner (docs/tradeoff.md). It must return a probability in [0, 1]. Empty (the
-  // default): P_L is learned.
+  // snapshot's keyframe `target` succeeds. When set, it replaces the learned P_L (the saliency
+  // GP's prediction at the virtual pose, the link model and both calibrations; the models must
+  // still be given) of every registration the link proposer considers, along candidate paths and
+  // along the horizon. The survey simulator sets it from its registration model (scenario key
+  // `link_oracle`), to measure what better predictions could buy the planner
+  // (docs/tradeoff.md). It must return a probability in [0, 1]. Empty (the default): P_L is
+  // learned.
   using LinkOracle = std::function<double(const Eigen::Vector3d& virtual_position, NodeId target)>;
   LinkOracle link_oracle;
 
