@@ -178,14 +178,12 @@ Status SurveySimulator::Impl::SetUpPlugin() {
   plugin_ = host_.Find<ActiveSlamPlugin>(ActiveSlamPlugin::kName);
   if (plugin_ == nullptr) return InternalError("the active SLAM plugin is missing from the host");
   if (s.link_oracle == 1) {
-    // The true model at the true saliencies: the target's at its true position, the virtual
-    // pose's where the planner means to be (it has no true position yet).
+    // The true model at the true saliencies: the target's as the draw takes it (recorded at
+    // capture), the virtual pose's where the planner means to be (it has no true position yet).
     plugin_->SetLinkOracle([this](const Eigen::Vector3d& virtual_position, NodeId target) {
-      if (target < 0 || target >= static_cast<NodeId>(true_poses_.size())) return std::nan("");
-      const Eigen::Vector2d at_virtual = world_.ChartOf(virtual_position);
-      const Eigen::Vector2d at_target = world_.ChartOf(true_poses_[target].translation);
-      return world_.RegistrationProbability(world_.TrueSaliency(at_virtual.x(), at_virtual.y()),
-                                            world_.TrueSaliency(at_target.x(), at_target.y()));
+      if (target < 0 || target >= static_cast<NodeId>(result_.keyframes.size())) return std::nan("");
+      return world_.RegistrationProbability(result_.keyframes[target].true_saliency,
+                                            world_.TrueSaliencyAt(virtual_position));
     });
   }
   return Status::Ok();
@@ -216,8 +214,7 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
   if (id >= kMaxKeyframeFactor * (policy_.length() / scenario_.keyframe_spacing + 10)) {
     return InternalError("survey did not finish within " + std::to_string(id) + " keyframes");
   }
-  const Eigen::Vector2d chart = world_.ChartOf(T_true_.translation);
-  const double true_saliency = world_.TrueSaliency(chart.x(), chart.y());
+  const double true_saliency = world_.TrueSaliencyAt(T_true_.translation);
   const Eigen::Vector3d rpy = RollPitchYaw(T_true_.rotation.toRotationMatrix());  // as AttitudeFactor measures
   const double roll = rpy.x(), pitch = rpy.y();
   measurement.depth = T_true_.translation.z() + Gaussian(scenario_.depth_sigma);

@@ -82,6 +82,11 @@ double World::TrueSaliency(double u, double v) const {
   return scenario_.background_saliency;
 }
 
+double World::TrueSaliencyAt(const Eigen::Vector3d& position) const {
+  const Eigen::Vector2d chart = ChartOf(position);
+  return TrueSaliency(chart.x(), chart.y());
+}
+
 double World::RegistrationProbability(double saliency_a, double saliency_b) const {
   const double s = std::min(saliency_a, saliency_b);
   return scenario_.registration_max /

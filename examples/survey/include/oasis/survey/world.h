@@ -49,6 +49,8 @@ class World {
   // The true local saliency at chart point (u, v): the last patch containing it, else the
   // background.
   double TrueSaliency(double u, double v) const;
+  // The true local saliency of what a vehicle at `position` images (TrueSaliency at ChartOf).
+  double TrueSaliencyAt(const Eigen::Vector3d& position) const;
   // The true probability that images of true saliencies s_a and s_b register (when they overlap).
   double RegistrationProbability(double saliency_a, double saliency_b) const;
   // Whether images taken at true vehicle positions a and b overlap (chart distance < footprint).
