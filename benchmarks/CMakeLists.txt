@@ -6,10 +6,10 @@ if(TARGET oasis::core)
     DEPS oasis::core oasis::examples_common Ceres::ceres gflags glog::glog)
   target_compile_definitions(bench_backend PRIVATE OASIS_SHARED_DATA_DIR="${OASIS_SHARED_DATA_DIR}")
 endif()
-if(TARGET oasis::planning)
+if(TARGET oasis::plugins)
   oasis_add_program(bench_candidate_eval
     SOURCES planning/bench_candidate_eval.cc
-    DEPS oasis::planning oasis::core oasis::examples_common gflags glog::glog)
+    DEPS oasis::planning oasis::plugins oasis::core oasis::examples_common gflags glog::glog)
 endif()
 if(TARGET oasis::survey)
   oasis_add_program(bench_planning_event

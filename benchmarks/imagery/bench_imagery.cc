@@ -192,7 +192,7 @@ int Main() {
   }
   json.EndArray().EndObject();
   std::printf("(the scenario's registration sigma: bearing %.2f deg, rotation %.2f deg)\n",
-              scenario->registration_sigma[0] / kDegree, scenario->registration_sigma[2] / kDegree);
+              scenario->sensors.registration_sigma[0] / kDegree, scenario->sensors.registration_sigma[2] / kDegree);
   if (!FLAGS_json.empty()) {
     const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
     if (!written.ok()) return Fail(2, written);

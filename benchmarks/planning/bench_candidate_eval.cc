@@ -52,6 +52,7 @@
 #include "oasis/planning/reduced_path_evaluator.h"
 #include "oasis/planning/rrg_planner.h"
 #include "oasis/planning/saliency_gp.h"
+#include "oasis/plugins/active_slam_settings.h"
 
 DEFINE_string(poses, "1000,5000,20000,100000", "comma-separated graph sizes (keyframes)");
 DEFINE_int32(candidates, 1000, "candidates per event; the fast evaluator evaluates all of them");
@@ -92,6 +93,17 @@ double PeakResidentMegabytes() {
   return usage.ru_maxrss / 1024.0;  // kilobytes on Linux
 }
 
+// The graph's odometry noise, the default registration noise, depth 0.01 m, attitude 1/√1e5 rad.
+SensorModel BenchSensors(const LawnmowerGraphOptions& graph) {
+  SensorModel sensors;
+  const double t = graph.odometry_sigma_translation, r = graph.odometry_sigma_rotation;
+  sensors.odometry_sigma = {t, t, t, r, r, r};
+  sensors.registration_sigma = {0.02, 0.02, 0.01};
+  sensors.depth_sigma = 0.01;
+  sensors.attitude_sigma = 0.0031622776601683794;
+  return sensors;
+}
+
 struct Event {
   PoseGraph graph;
   PlanningProblem problem;
@@ -111,9 +123,11 @@ StatusOr<std::unique_ptr<Event>> MakeEvent(int num_poses) {
   auto event = std::make_unique<Event>();
   OASIS_ASSIGN_OR_RETURN(event->graph, PoseGraphFromG2o(lawnmower.graph));
   PoseGraph& graph = event->graph;
-  OASIS_ASSIGN_OR_RETURN(const DepthFactor depth, DepthFactor::Create(kDepth, 1e4));
+  const SensorModel sensors = BenchSensors(options);
+  OASIS_ASSIGN_OR_RETURN(const DepthFactor depth,
+                         DepthFactor::Create(kDepth, sensors.DepthInformation()));
   OASIS_ASSIGN_OR_RETURN(const AttitudeFactor attitude,
-                         AttitudeFactor::Create(0.0, 0.0, Eigen::Matrix2d::Identity() * 1e5));
+                         AttitudeFactor::Create(0.0, 0.0, sensors.AttitudeInformation()));
   auto depth_factor = std::make_shared<DepthFactor>(depth);
   auto attitude_factor = std::make_shared<AttitudeFactor>(attitude);
   std::vector<Eigen::Vector3d> recent_positions;
@@ -130,40 +144,31 @@ StatusOr<std::unique_ptr<Event>> MakeEvent(int num_poses) {
       recent_saliency.push_back(saliency);
     }
   }
-  PlanningProblem& problem = event->problem;
-  OASIS_ASSIGN_OR_RETURN(problem.snapshot, graph.TakeSnapshot());
-  problem.current_node = num_poses - 1;
+  PlanningInputs inputs;
+  OASIS_ASSIGN_OR_RETURN(inputs.snapshot, graph.TakeSnapshot());
+  inputs.current_node = num_poses - 1;
   const Pose3& current = lawnmower.ground_truth.back();
   for (int k = 1; k <= 4; ++k) {  // across to the next trackline
-    problem.lookahead.emplace_back(current.translation + Eigen::Vector3d(0.0, 0.5 * k, 0.0),
-                                   current.rotation);
+    inputs.lookahead.emplace_back(current.translation + Eigen::Vector3d(0.0, 0.5 * k, 0.0),
+                                  current.rotation);
   }
-  // The planner's region: the last five tracklines and the next one.
-  problem.region.origin = Eigen::Vector3d(0.0, current.translation.y() - 9.0, kDepth);
-  problem.region.length_u = (kPosesPerTrackline - 1) * kKeyframeSpacing;
-  problem.region.length_v = 12.0;
-  SaliencyGpOptions gp_options;
-  gp_options.keyframe_spacing = kKeyframeSpacing;
-  gp_options.trackline_spacing = kTracklineSpacing;
-  OASIS_ASSIGN_OR_RETURN(SaliencyGp gp, SaliencyGp::Create(gp_options));
+  ActiveSlamSettings settings;
+  settings.gp.keyframe_spacing = kKeyframeSpacing;
+  settings.gp.trackline_spacing = kTracklineSpacing;
+  OASIS_ASSIGN_OR_RETURN(SaliencyGp gp, SaliencyGp::Create(settings.gp));
   OASIS_RETURN_IF_ERROR(gp.Train(recent_positions, recent_saliency));
-  problem.saliency = std::make_shared<SaliencyGp>(std::move(gp));
+  inputs.saliency = std::make_shared<SaliencyGp>(std::move(gp));
   OASIS_ASSIGN_OR_RETURN(LinkModel link_model, LinkModel::Create(LinkModelOptions{}));
-  problem.link_model = std::make_shared<LinkModel>(std::move(link_model));
-  problem.T_v_c = CameraExtrinsic(CameraMount::kDown);
-  problem.footprint_radius = 2.5;
-  problem.min_link_age = 2.0 * kPosesPerTrackline / 5;  // not the last 20 keyframes
-  Vector6d odometry_sigma;
-  odometry_sigma << options.odometry_sigma_translation, options.odometry_sigma_translation,
-      options.odometry_sigma_translation, options.odometry_sigma_rotation,
-      options.odometry_sigma_rotation, options.odometry_sigma_rotation;
-  problem.odometry_information = odometry_sigma.cwiseInverse().cwiseAbs2().asDiagonal();
-  problem.odometry_step_length = kKeyframeSpacing;
-  Eigen::Matrix<double, 5, 1> registration_sigma;
-  registration_sigma << 0.02, 0.02, 0.01, 0.01, 0.01;
-  problem.registration_information = registration_sigma.cwiseInverse().cwiseAbs2().asDiagonal();
-  problem.depth_information = 1e4;
-  problem.attitude_information = Eigen::Matrix2d::Identity() * 1e5;
+  inputs.link_model = std::make_shared<LinkModel>(std::move(link_model));
+  settings.camera = CameraMount::kDown;
+  settings.footprint = 2.5;
+  settings.min_link_age = 2.0 * kPosesPerTrackline / 5;  // not the last 20 keyframes
+  settings.sensors = BenchSensors(options);
+  // The planner's region: the last five tracklines and the next one.
+  settings.region = std::array<double, 4>{0.0, current.translation.y() - 9.0,
+                                          (kPosesPerTrackline - 1) * kKeyframeSpacing, 12.0};
+  OASIS_ASSIGN_OR_RETURN(event->problem, MakePlanningProblem(settings, std::move(inputs)));
+  const PlanningProblem& problem = event->problem;
   OASIS_RETURN_IF_ERROR(problem.Validate());
   return event;
 }

@@ -49,13 +49,13 @@ int Fail(int code, const Status& status) {
 int Main() {
   auto scenario = survey::ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
   if (!scenario.ok()) return Fail(1, scenario.status());
-  if (FLAGS_budget_ms >= 0.0) scenario->budget_ms = FLAGS_budget_ms;
-  if (FLAGS_iterations >= 0) scenario->iterations = FLAGS_iterations;
-  if (FLAGS_warm_start >= 0) scenario->warm_start = FLAGS_warm_start;
+  if (FLAGS_budget_ms >= 0.0) scenario->active_slam.budget_ms = FLAGS_budget_ms;
+  if (FLAGS_iterations >= 0) scenario->active_slam.iterations = FLAGS_iterations;
+  if (FLAGS_warm_start >= 0) scenario->active_slam.warm_start = FLAGS_warm_start == 1;
   auto simulator = survey::SurveySimulator::Create(*scenario, survey::Strategy::kProposed, FLAGS_seed);
   if (!simulator.ok()) return Fail(1, simulator.status());
   std::fprintf(stderr, "%s, seed %u: budget %.0f ms, at most %d iterations per event\n",
-               scenario->name.c_str(), FLAGS_seed, scenario->budget_ms, scenario->iterations);
+               scenario->name.c_str(), FLAGS_seed, scenario->active_slam.budget_ms, scenario->active_slam.iterations);
   std::atomic<bool> done{false};
   std::vector<std::thread> busy;
   for (int t = 0; t < FLAGS_busy_threads; ++t) {
@@ -102,7 +102,7 @@ int Main() {
     }
     if (event.total_seconds > 0.0) rates.push_back(event.candidates_propagated / event.total_seconds);
     timed_out += event.timed_out ? 1 : 0;
-    if (event.timed_out) overruns.push_back(event.total_seconds - 1e-3 * scenario->budget_ms);
+    if (event.timed_out) overruns.push_back(event.total_seconds - 1e-3 * scenario->active_slam.budget_ms);
     if (event.iterations > 0) iteration_seconds.push_back(event.total_seconds / event.iterations);
   }
   const double median_total = survey::Median(total);
@@ -119,7 +119,7 @@ int Main() {
   if (!overruns.empty()) {
     std::printf("overrun of the %.0f ms budget over the %zu events it ended (%d busy threads): "
                 "min %.1f ms, median %.1f, p90 %.1f, p99 %.1f, max %.1f; median iteration %.1f ms\n",
-                scenario->budget_ms, overruns.size(), FLAGS_busy_threads, 1e3 * overruns.front(),
+                scenario->active_slam.budget_ms, overruns.size(), FLAGS_busy_threads, 1e3 * overruns.front(),
                 1e3 * survey::Quantile(overruns, 0.5), 1e3 * survey::Quantile(overruns, 0.9),
                 1e3 * survey::Quantile(overruns, 0.99),
                 1e3 * overruns.back(), 1e3 * survey::Median(iteration_seconds));
@@ -130,12 +130,12 @@ int Main() {
     json.BeginObject()
         .Key("scenario").String(scenario->name)
         .Key("seed").Int(FLAGS_seed)
-        .Key("budget_ms").Double(scenario->budget_ms)
-        .Key("iterations").Int(scenario->iterations)
+        .Key("budget_ms").Double(scenario->active_slam.budget_ms)
+        .Key("iterations").Int(scenario->active_slam.iterations)
         .Key("median_total_seconds").Double(median_total)
         .Key("median_seconds_to_best").Double(median_to_best)
         .Key("median_iterations_to_best").Double(median_iterations_to_best)
-        .Key("warm_start").Int(scenario->warm_start)
+        .Key("warm_start").Int(scenario->active_slam.warm_start ? 1 : 0)
         .Key("median_candidates_per_second").Double(median_rate)
         .Key("timed_out").Int(timed_out)
         .Key("busy_threads").Int(FLAGS_busy_threads)

@@ -72,8 +72,8 @@ int Main() {
   const auto seeds = ParseSeedList(FLAGS_seeds, "seeds");
   if (!seeds.ok()) return Fail(1, seeds.status());
   if (seeds->empty()) return Fail(1, InvalidArgumentError("--seeds is empty"));
-  scenario->iterations = FLAGS_iterations;
-  scenario->budget_ms = FLAGS_budget_ms;
+  scenario->active_slam.iterations = FLAGS_iterations;
+  scenario->active_slam.budget_ms = FLAGS_budget_ms;
   if (const Status valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
   const auto imagery = rendered_survey::ImageryFromFlags(&*scenario);
   if (!imagery.ok()) return Fail(1, imagery.status());

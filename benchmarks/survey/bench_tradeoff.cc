@@ -141,8 +141,8 @@ int Main(int argc, char** argv) {
   }
   const auto shard = ParseShard(FLAGS_shard);
   if (!shard.ok()) return Fail(1, shard.status());
-  scenario->iterations = FLAGS_iterations;
-  scenario->budget_ms = FLAGS_budget_ms;
+  scenario->active_slam.iterations = FLAGS_iterations;
+  scenario->active_slam.budget_ms = FLAGS_budget_ms;
   if (const Status valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
   const auto imagery = rendered_survey::ImageryFromFlags(&*scenario);
   if (!imagery.ok()) return Fail(1, imagery.status());
@@ -154,7 +154,7 @@ int Main(int argc, char** argv) {
 
   SweepHeader header;
   header.scenario = scenario->name;
-  header.threshold_m_rad = scenario->threshold;
+  header.threshold_m_rad = scenario->uncertainty_threshold;
   header.iterations = FLAGS_iterations;
   header.budget_ms = FLAGS_budget_ms;
   header.imagery = imagery->description;

@@ -22,23 +22,26 @@ std::string Number(double value) {
 }
 
 // The points of one strategy: one per distinct value, then the scenario's own when missing.
-template <typename T>
-Status AddPoints(Strategy strategy, const char* knob, const std::vector<T>& values, T Scenario::*field,
+// `field(scenario)` is the knob's field in a scenario.
+template <typename T, typename Field>
+Status AddPoints(Strategy strategy, const char* knob, const std::vector<T>& values, Field field,
                  const Scenario& scenario, std::vector<TradeoffPoint>* points) {
+  Scenario own = scenario;
+  const T default_value = field(own);
   std::vector<T> distinct;
   for (T value : values) {
     if (std::find(distinct.begin(), distinct.end(), value) == distinct.end()) distinct.push_back(value);
   }
-  if (std::find(distinct.begin(), distinct.end(), scenario.*field) == distinct.end()) {
-    distinct.push_back(scenario.*field);
+  if (std::find(distinct.begin(), distinct.end(), default_value) == distinct.end()) {
+    distinct.push_back(default_value);
   }
   for (T value : distinct) {
     TradeoffPoint point;
     point.strategy = strategy;
     point.setting = std::string(knob) + "=" + Number(static_cast<double>(value));
-    point.is_default = value == scenario.*field;
+    point.is_default = value == default_value;
     point.scenario = scenario;
-    point.scenario.*field = value;
+    field(point.scenario) = value;
     OASIS_RETURN_IF_ERROR(point.scenario.Validate());
     points->push_back(std::move(point));
   }
@@ -119,14 +122,17 @@ StatusOr<std::vector<TradeoffPoint>> SweepPoints(const Scenario& scenario, const
   open_loop.is_default = true;
   open_loop.scenario = scenario;
   points.push_back(open_loop);
-  OASIS_RETURN_IF_ERROR(AddPoints(Strategy::kDeterministic, "det_every", lists.det_every, &Scenario::det_every,
+  OASIS_RETURN_IF_ERROR(AddPoints(Strategy::kDeterministic, "det_every", lists.det_every,
+                                  [](Scenario& s) -> int& { return s.det_every; },
                                   scenario, &points)
                             .WithContext("--det_every"));
-  OASIS_RETURN_IF_ERROR(AddPoints(Strategy::kPdn, "pdn_trigger", lists.pdn_triggers, &Scenario::pdn_trigger,
+  OASIS_RETURN_IF_ERROR(AddPoints(Strategy::kPdn, "pdn_trigger", lists.pdn_triggers,
+                                  [](Scenario& s) -> double& { return s.pdn_trigger; },
                                   scenario, &points)
                             .WithContext("--pdn_triggers"));
   OASIS_RETURN_IF_ERROR(
-      AddPoints(Strategy::kProposed, "alpha", lists.alphas, &Scenario::alpha, scenario, &points)
+      AddPoints(Strategy::kProposed, "alpha", lists.alphas,
+                [](Scenario& s) -> double& { return s.active_slam.planner.alpha; }, scenario, &points)
           .WithContext("--alphas"));
   return points;
 }

@@ -94,8 +94,8 @@ int main(int argc, char** argv) {
 
   auto scenario = ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
   if (!scenario.ok()) return Fail(1, scenario.status());
-  if (FLAGS_iterations >= 0) scenario->iterations = FLAGS_iterations;
-  if (FLAGS_budget_ms >= 0.0) scenario->budget_ms = FLAGS_budget_ms;
+  if (FLAGS_iterations >= 0) scenario->active_slam.iterations = FLAGS_iterations;
+  if (FLAGS_budget_ms >= 0.0) scenario->active_slam.budget_ms = FLAGS_budget_ms;
   if (auto valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
   std::vector<Strategy> strategies;
   for (const std::string& name : oasis::SplitCommaList(FLAGS_strategies)) {
@@ -160,19 +160,19 @@ int main(int argc, char** argv) {
   }
 
   oasis::JsonWriter json;
-  json.BeginObject().Key("scenario").String(scenario->name).Key("threshold_m_rad").Double(scenario->threshold);
+  json.BeginObject().Key("scenario").String(scenario->name).Key("threshold_m_rad").Double(scenario->uncertainty_threshold);
   json.Key("imagery").String(imagery->description);
-  json.Key("iterations").Int(scenario->iterations).Key("budget_ms").Double(scenario->budget_ms);
+  json.Key("iterations").Int(scenario->active_slam.iterations).Key("budget_ms").Double(scenario->active_slam.budget_ms);
   json.Key("evaluator_kernels").String(oasis::ReducedPathEvaluator::KernelName());
   json.Key("seeds").BeginArray();
   for (unsigned seed : seeds) json.Int(seed);
   json.EndArray().Key("strategies").BeginObject();
-  const std::string cap = scenario->budget_ms > 0.0
-                              ? "capped at " + std::to_string(std::lround(scenario->budget_ms)) + " ms"
+  const std::string cap = scenario->active_slam.budget_ms > 0.0
+                              ? "capped at " + std::to_string(std::lround(scenario->active_slam.budget_ms)) + " ms"
                               : "no time cap";
   std::printf("\n%s (U_upper = %.3g m-rad), medians over seeds %s; planning events: at most %d "
               "iterations, %s (evaluator kernels: %s)\n",
-              scenario->name.c_str(), scenario->threshold, FLAGS_seeds.c_str(), scenario->iterations,
+              scenario->name.c_str(), scenario->uncertainty_threshold, FLAGS_seeds.c_str(), scenario->active_slam.iterations,
               cap.c_str(), oasis::ReducedPathEvaluator::KernelName());
   std::printf("%-10s %10s %10s %10s %10s %8s %8s %12s %8s\n", "strategy", "path (m)", "mean U/Uu",
               "max U/Uu", "final U/Uu", "loops", "revisits", "pred. U err", "wall s");

@@ -2,12 +2,18 @@
 
 #include <cmath>
 
+#include "oasis/core/enum_text.h"
+
 namespace oasis {
 
-StatusOr<CameraMount> ParseCameraMount(const std::string& name) {
-  if (name == "down") return CameraMount::kDown;
-  if (name == "forward") return CameraMount::kForward;
-  return InvalidArgumentError("camera must be down or forward, got '" + name + "'");
+namespace {
+constexpr EnumName<CameraMount> kCameraMountNames[] = {{CameraMount::kDown, "down"},
+                                                      {CameraMount::kForward, "forward"}};
+}  // namespace
+
+const char* ToString(CameraMount mount) { return NameOf(kCameraMountNames, mount); }
+StatusOr<CameraMount> ParseCameraMount(std::string_view text) {
+  return ParseEnum(kCameraMountNames, text, "camera");
 }
 
 Pose3 CameraExtrinsic(CameraMount mount) {

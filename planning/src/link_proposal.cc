@@ -7,6 +7,7 @@
 #include <optional>
 #include <utility>
 
+#include "oasis/core/enum_text.h"
 #include "oasis/core/number_text.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/factor_information.h"
@@ -16,6 +17,16 @@
 #include "oasis/planning/saliency_gp.h"
 
 namespace oasis {
+
+namespace {
+constexpr EnumName<LinkOrder> kLinkOrderNames[] = {{LinkOrder::kGainTimesSaliency, "gain"},
+                                                  {LinkOrder::kSaliency, "saliency"}};
+}  // namespace
+
+const char* ToString(LinkOrder order) { return NameOf(kLinkOrderNames, order); }
+StatusOr<LinkOrder> ParseLinkOrder(std::string_view text) {
+  return ParseEnum(kLinkOrderNames, text, "link order");
+}
 namespace {
 
 std::vector<Eigen::Vector3d> Positions(const InformationSnapshot& snapshot) {

@@ -7,12 +7,19 @@
 #include <string>
 
 #include "oasis/core/covariance_recovery.h"
+#include "oasis/core/enum_text.h"
 #include "oasis/core/snapshot_builder.h"
 
 namespace oasis {
 
-const char* ToString(UtilityCriterion criterion) {
-  return criterion == UtilityCriterion::kTrace ? "trace" : "determinant";
+namespace {
+constexpr EnumName<UtilityCriterion> kUtilityNames[] = {{UtilityCriterion::kDeterminant, "det"},
+                                                       {UtilityCriterion::kTrace, "trace"}};
+}  // namespace
+
+const char* ToString(UtilityCriterion criterion) { return NameOf(kUtilityNames, criterion); }
+StatusOr<UtilityCriterion> ParseUtilityCriterion(std::string_view text) {
+  return ParseEnum(kUtilityNames, text, "utility");
 }
 
 double Utility(const Matrix6d& covariance, UtilityCriterion criterion) {

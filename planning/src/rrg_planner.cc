@@ -6,6 +6,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "oasis/core/enum_text.h"
+
 namespace oasis {
 
 Status RrgPlannerOptions::Validate() const {
@@ -54,6 +56,19 @@ const char* ToString(PlannerStatus status) {
     case PlannerStatus::kStopped: return "stopped";
   }
   return "unknown";
+}
+
+namespace {
+constexpr EnumName<RrgPlannerOptions::Evaluator> kEvaluatorNames[] = {
+    {RrgPlannerOptions::Evaluator::kReduced, "reduced"},
+    {RrgPlannerOptions::Evaluator::kReference, "reference"}};
+}  // namespace
+
+const char* ToString(RrgPlannerOptions::Evaluator evaluator) {
+  return NameOf(kEvaluatorNames, evaluator);
+}
+StatusOr<RrgPlannerOptions::Evaluator> ParseEvaluator(std::string_view text) {
+  return ParseEnum(kEvaluatorNames, text, "evaluator");
 }
 
 RrgPlanner::RrgPlanner(RrgPlannerOptions options) : options_(options), rng_(options.seed) {}

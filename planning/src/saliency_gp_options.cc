@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "oasis/core/enum_text.h"
 #include "oasis/planning/saliency_gp.h"
 #include "saliency_gp_internal.h"
 
@@ -12,29 +13,28 @@ namespace oasis {
 
 using saliency_internal::Kernel;
 
-const char* ToString(PriorMean prior_mean) {
-  switch (prior_mean) {
-    case PriorMean::kConstant: return "kConstant";
-    case PriorMean::kTrainingMean: return "kTrainingMean";
-  }
-  return "unknown";
-}
+namespace {
+constexpr EnumName<PriorMean> kPriorMeanNames[] = {{PriorMean::kConstant, "constant"},
+                                                   {PriorMean::kTrainingMean, "training_mean"}};
+constexpr EnumName<KernelForm> kKernelFormNames[] = {{KernelForm::kIsotropic, "isotropic"},
+                                                     {KernelForm::kProduct, "product"}};
+constexpr EnumName<SurveyPlane> kSurveyPlaneNames[] = {
+    {SurveyPlane::kHorizontal, "horizontal"},
+    {SurveyPlane::kVertical, "vertical"},
+    {SurveyPlane::kVerticalLanes, "vertical_lanes"}};
+}  // namespace
 
-const char* ToString(KernelForm kernel_form) {
-  switch (kernel_form) {
-    case KernelForm::kIsotropic: return "kIsotropic";
-    case KernelForm::kProduct: return "kProduct";
-  }
-  return "unknown";
+const char* ToString(PriorMean prior_mean) { return NameOf(kPriorMeanNames, prior_mean); }
+StatusOr<PriorMean> ParsePriorMean(std::string_view text) {
+  return ParseEnum(kPriorMeanNames, text, "prior mean");
 }
-
-const char* ToString(SurveyPlane survey_plane) {
-  switch (survey_plane) {
-    case SurveyPlane::kHorizontal: return "kHorizontal";
-    case SurveyPlane::kVertical: return "kVertical";
-    case SurveyPlane::kVerticalLanes: return "kVerticalLanes";
-  }
-  return "unknown";
+const char* ToString(KernelForm kernel_form) { return NameOf(kKernelFormNames, kernel_form); }
+StatusOr<KernelForm> ParseKernelForm(std::string_view text) {
+  return ParseEnum(kKernelFormNames, text, "kernel form");
+}
+const char* ToString(SurveyPlane survey_plane) { return NameOf(kSurveyPlaneNames, survey_plane); }
+StatusOr<SurveyPlane> ParseSurveyPlane(std::string_view text) {
+  return ParseEnum(kSurveyPlaneNames, text, "survey plane");
 }
 
 namespace {

@@ -1,11 +1,11 @@
 #include "oasis/plugins/plugin_config.h"
 
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <system_error>
+
+#include "oasis/core/number_text.h"
 
 namespace oasis {
 namespace {
@@ -37,31 +37,16 @@ Status MissingKey(const std::string& key) {
   return NotFoundError("missing config key '" + key + "'");
 }
 
-// Parses all of `value` with std::from_chars (locale-independent).
-template <typename T>
-bool ParseWhole(const std::string& value, T* result) {
-  const char* begin = value.data();
-  const char* end = begin + value.size();
-  if (begin != end && *begin == '+') {  // from_chars rejects a leading '+'
-    ++begin;
-    if (begin != end && *begin == '-') return false;
-  }
-  const auto [ptr, error] = std::from_chars(begin, end, *result);
-  return error == std::errc() && ptr == end && begin != end;
-}
-
 StatusOr<double> ParseDouble(const std::string& key, const std::string& value) {
-  double result = 0.0;
-  if (!ParseWhole(value, &result) || !std::isfinite(result)) {
-    return BadValue(key, value, "a finite number");
-  }
-  return result;
+  const std::optional<double> result = ParseNumber(value);
+  if (!result.has_value() || !std::isfinite(*result)) return BadValue(key, value, "a finite number");
+  return *result;
 }
 
 StatusOr<int> ParseInt(const std::string& key, const std::string& value) {
-  int result = 0;
-  if (!ParseWhole(value, &result)) return BadValue(key, value, "an integer in the range of int");
-  return result;
+  const std::optional<int> result = ParseInteger(value);
+  if (!result.has_value()) return BadValue(key, value, "an integer in the range of int");
+  return *result;
 }
 
 StatusOr<bool> ParseBool(const std::string& key, const std::string& value) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 
@@ -26,6 +27,28 @@ TEST(NumberTextTest, ListsJoinWithTheSeparator) {
   std::string appended = "x";
   AppendExactNumbers(values, 2, &appended);
   EXPECT_EQ(appended, "x 1 0.5");
+}
+
+TEST(NumberTextTest, ParseNumberReadsTheWholeTextOrNothing) {
+  EXPECT_EQ(ParseNumber("0.6"), 0.6);
+  EXPECT_EQ(ParseNumber("+2.5"), 2.5);
+  EXPECT_EQ(ParseNumber("-1e-3"), -1e-3);
+  EXPECT_EQ(ParseNumber(ExactNumber(0.1 + 0.2)), 0.1 + 0.2);
+  EXPECT_TRUE(std::isinf(*ParseNumber("inf")));
+  EXPECT_TRUE(std::isnan(*ParseNumber("nan")));
+  for (const char* bad : {"", "+", "+-1", "++1", "1.5x", " 1", "1 ", "0x10", "1,5"}) {
+    EXPECT_FALSE(ParseNumber(bad).has_value()) << "'" << bad << "'";
+  }
+}
+
+TEST(NumberTextTest, ParseIntegerReadsDecimalIntegersInRange) {
+  EXPECT_EQ(ParseInteger("12"), 12);
+  EXPECT_EQ(ParseInteger("+3"), 3);
+  EXPECT_EQ(ParseInteger("-3"), -3);
+  EXPECT_EQ(ParseInteger("2147483647"), 2147483647);
+  for (const char* bad : {"", "1.0", "2147483648", "0x10", "1e3", "+-2"}) {
+    EXPECT_FALSE(ParseInteger(bad).has_value()) << "'" << bad << "'";
+  }
 }
 
 }  // namespace

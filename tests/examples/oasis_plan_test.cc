@@ -103,7 +103,7 @@ class OasisPlanTest : public ::testing::Test {
   // The inputs and a small event: 10 iterations, revisits of at most 12 m.
   std::string Arguments(const std::string& json) const {
     return "--graph=" + graph_ + " --saliency=" + saliency_ + " --lookahead=" + lookahead_ +
-           " --iterations=10 --d_upper=12 --seed=3 --json=" + json;
+           " --iterations=10 --max_revisit_distance=12 --seed=3 --json=" + json;
   }
 
   std::string graph_, saliency_, lookahead_;
@@ -163,7 +163,7 @@ TEST_F(OasisPlanTest, TimeBudgetEndsTheEventAfterOptimizing) {
   const std::string json_path = ScratchFile("timed.json");
   const ProgramRun run =
       RunPlan("--graph=" + graph_ + " --saliency=" + saliency_ + " --lookahead=" + lookahead_ +
-              " --budget_ms=300 --d_upper=12 --optimize --json=" + json_path);
+              " --budget_ms=300 --max_revisit_distance=12 --optimize --json=" + json_path);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("optimized: CONVERGENCE"), std::string::npos) << run.output;
   EXPECT_NE(ReadFile(json_path).find("\"status\": \"timeout\""), std::string::npos)
@@ -245,15 +245,18 @@ TEST_F(OasisPlanTest, RefusesAZeroBudget) {
   const std::string json_path = ScratchFile("zero_budget.json");
   const std::string inputs =
       "--graph=" + graph_ + " --saliency=" + saliency_ + " --lookahead=" + lookahead_;
-  for (const std::string budget : {"", "--budget_ms=0", "--budget_ms=0 --iterations=0"}) {
+  // (Without a budget flag the event has the settings' default, 1000 ms.)
+  for (const std::string budget : {"--budget_ms=0", "--budget_ms=0 --iterations=0"}) {
     const ProgramRun run = RunPlan(inputs + " " + budget + " --json=" + json_path);
     EXPECT_EQ(run.exit_code, 1) << budget << run.output;
-    EXPECT_NE(run.output.find("zero budget"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("need a positive time or iteration budget"), std::string::npos)
+        << run.output;
     EXPECT_FALSE(FileExists(json_path));
   }
   const ProgramRun negative = RunPlan(inputs + " --budget_ms=-5 --json=" + json_path);
   EXPECT_EQ(negative.exit_code, 1) << negative.output;
-  EXPECT_NE(negative.output.find("--budget_ms"), std::string::npos) << negative.output;
+  EXPECT_NE(negative.output.find("budget_ms must be finite and >= 0, got -5"), std::string::npos)
+      << negative.output;
 }
 
 TEST_F(OasisPlanTest, RefusesInvalidOptionsNamingThem) {
@@ -263,17 +266,23 @@ TEST_F(OasisPlanTest, RefusesInvalidOptionsNamingThem) {
     std::string expected;
   };
   const Case cases[] = {
-      {"--alpha=2", "alpha must be in [0, 1], got 2 (--alpha)"},
+      // Each flag is the setting's key, and the message names it.
+      {"--alpha=2", "flags: RrgPlannerOptions.alpha must be in [0, 1], got 2"},
+      {"--max_candidates_per_vertex=0", "max_candidates_per_vertex must be >= 1, got 0"},
+      {"--near_radius=1 --max_edge_length=2", "near_radius must be >= max_edge_length, got 1"},
+      {"--uncertainty_threshold=-1", "uncertainty_threshold must be positive, got -1"},
+      {"--uncertainty_threshold=high", "'uncertainty_threshold': 'high' is not a finite number"},
+      {"--odometry_sigma=0.1,0.1", "'odometry_sigma': expected 6 comma-separated numbers"},
+      {"--registration_sigma=0.1,0,0.1", "registration_sigma[1] must be finite and > 0, got 0"},
+      {"--camera=up", "'camera': camera must be down or forward, got 'up'"},
+      {"--region=0,0,0,5", "region[2] must be finite and > 0 (a length), got 0"},
+      {"--length_scale=-1", "length_scale must be finite and > 0, got -1"},
+      {"--max_revisit_distance=0", "max_revisit_distance must be positive, got 0"},
+      // The flags of earlier releases still set their setting.
       {"--beta=0", "max_candidates_per_vertex must be >= 1, got 0"},
-      {"--near_radius=1 --max_edge=2", "near_radius must be >= max_edge_length, got 1"},
       {"--threshold=-1", "uncertainty_threshold must be positive, got -1"},
-      {"--threshold=high", "--threshold must be auto or a number, got 'high'"},
-      {"--odometry_sigma=0.1,0.1", "--odometry_sigma: expected 6 comma-separated numbers"},
-      {"--registration_sigma=0.1,0,0.1", "--registration_sigma: elevation must be > 0, got 0"},
-      {"--camera=up", "--camera must be down or forward, got 'up'"},
-      {"--region=0,0,0,5", "--region: length_u and length_v must be > 0"},
-      {"--gp_length_scale=-1", "length_scale must be finite and > 0, got -1 (--gp_length_scale)"},
-      {"--d_upper=0", "max_revisit_distance must be positive, got 0 (--d_upper)"},
+      {"--beta=3 --max_candidates_per_vertex=3",
+       "config keys 'beta' and 'max_candidates_per_vertex' name the same setting"},
   };
   for (const Case& bad : cases) {
     const ProgramRun run = RunPlan(Arguments(json_path) + " " + bad.flags);

@@ -14,8 +14,9 @@ namespace {
 
 PluginConfig SmallEventConfig() {
   auto config = PluginConfig::Parse(
-      "iterations = 10\nbudget_ms = 0\nd_upper = 12\nmax_edge = 1.5\nnear_radius = 1.6\n"
-      "footprint = 2.5\nthreshold = 0.0004\nseed = 3\n");
+      "iterations = 10\nbudget_ms = 0\nmax_revisit_distance = 12\nmax_edge_length = 1.5\n"
+      "near_radius = 1.6\n"
+      "footprint = 2.5\nuncertainty_threshold = 0.0004\nseed = 3\n");
   EXPECT_TRUE(config.ok()) << config.status().ToString();
   return *config;
 }
@@ -67,7 +68,8 @@ TEST(ActiveSlamPluginTest, PlansThroughTheHostOnTheLatestSnapshot) {
 TEST(ActiveSlamPluginTest, PassesThePolicyAfterTheLookaheadToTheHorizon) {
   auto fixture = testing::MakeSurveyFixture();
   auto config = PluginConfig::Parse(
-      "iterations = 10\nbudget_ms = 0\nd_upper = 12\nmax_edge = 1.5\nnear_radius = 1.6\n"
+      "iterations = 10\nbudget_ms = 0\nmax_revisit_distance = 12\nmax_edge_length = 1.5\n"
+      "near_radius = 1.6\n"
       "footprint = 2.5\nthreshold = 0.0004\nseed = 3\nhorizon = 3\n");
   ASSERT_TRUE(config.ok()) << config.status().ToString();
   ActiveSlamPlugin plugin;
@@ -250,10 +252,10 @@ TEST(ActiveSlamPluginTest, BadConfigNamesTheKey) {
   ASSERT_TRUE(age.ok());
   const Status bad_age = plugin.Initialize(*age);
   EXPECT_NE(bad_age.message().find("min_link_age"), std::string::npos) << bad_age.message();
-  auto speed = PluginConfig::Parse("speed = -0.5\n");
+  auto speed = PluginConfig::Parse("vehicle_speed = -0.5\n");
   ASSERT_TRUE(speed.ok());
   const Status bad_speed = plugin.Initialize(*speed);
-  EXPECT_NE(bad_speed.message().find("'speed'"), std::string::npos) << bad_speed.message();
+  EXPECT_NE(bad_speed.message().find("vehicle_speed"), std::string::npos) << bad_speed.message();
   EXPECT_NE(bad_speed.message().find("-0.5"), std::string::npos) << bad_speed.message();
   auto order = PluginConfig::Parse("link_order = nearest\n");
   ASSERT_TRUE(order.ok());

@@ -47,27 +47,19 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.registration_midpoint, b.registration_midpoint);
   EXPECT_EQ(a.registration_steepness, b.registration_steepness);
   EXPECT_EQ(a.links_per_keyframe, b.links_per_keyframe);
-  EXPECT_EQ(a.odometry_sigma, b.odometry_sigma);
-  EXPECT_EQ(a.depth_sigma, b.depth_sigma);
-  EXPECT_EQ(a.attitude_sigma, b.attitude_sigma);
-  EXPECT_EQ(a.registration_sigma, b.registration_sigma);
-  EXPECT_EQ(a.threshold, b.threshold);
+  EXPECT_EQ(a.sensors.odometry_sigma, b.sensors.odometry_sigma);
+  EXPECT_EQ(a.sensors.depth_sigma, b.sensors.depth_sigma);
+  EXPECT_EQ(a.sensors.attitude_sigma, b.sensors.attitude_sigma);
+  EXPECT_EQ(a.sensors.registration_sigma, b.sensors.registration_sigma);
+  EXPECT_EQ(a.uncertainty_threshold, b.uncertainty_threshold);
   EXPECT_EQ(a.plan_every, b.plan_every);
   EXPECT_EQ(a.lookahead, b.lookahead);
   EXPECT_EQ(a.det_every, b.det_every);
   EXPECT_EQ(a.pdn_trigger, b.pdn_trigger);
-  EXPECT_EQ(a.alpha, b.alpha);
-  EXPECT_EQ(a.d_upper, b.d_upper);
-  EXPECT_EQ(a.beta, b.beta);
-  EXPECT_EQ(a.max_edge, b.max_edge);
-  EXPECT_EQ(a.near_radius, b.near_radius);
-  EXPECT_EQ(a.min_link_probability, b.min_link_probability);
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.budget_ms, b.budget_ms);
-  EXPECT_EQ(a.gp_refit_every, b.gp_refit_every);
+  EXPECT_EQ(a.active_slam, b.active_slam) << a.active_slam.ToConfig().ToString() << "\nagainst\n"
+                                          << b.active_slam.ToConfig().ToString();
   EXPECT_EQ(a.false_registration_rate, b.false_registration_rate);
   EXPECT_EQ(a.screen_registrations, b.screen_registrations);
-  EXPECT_EQ(a.warm_start, b.warm_start);
   EXPECT_EQ(a.link_oracle, b.link_oracle);
   EXPECT_EQ(a.horizon, b.horizon);
 }
@@ -99,25 +91,27 @@ const char kFullFile[] =
     "depth_sigma = 0.02\n"
     "attitude_sigma = 0.003\n"
     "registration_sigma = 0.02, 0.03, 0.004\n"
-    "threshold = 0.02\n"
+    "uncertainty_threshold = 0.02\n"
     "plan_every = 6\n"
     "lookahead = 5\n"
     "det_every = 3\n"
     "pdn_trigger = 0.8\n"
     "alpha = 0.8\n"
-    "d_upper = 50\n"
-    "beta = 25\n"
-    "max_edge = 2.5\n"
+    "max_revisit_distance = 50\n"
+    "max_candidates_per_vertex = 25\n"
+    "max_edge_length = 2.5\n"
     "near_radius = 3.5\n"
     "min_link_probability = 0.2\n"
     "iterations = 300\n"
     "budget_ms = 0\n"
-    "gp_refit_every = 7\n"
+    "fit_gp_every = 7\n"
+    "expected_uncertainty_samples = 16\n"
+    "kernel_form = isotropic\n"
     "false_registration_rate = 0.05\n"
     "screen_registrations = 0\n"
     "warm_start = 1\n"
     "link_oracle = 1\n"
-    "horizon = 12.5\n";
+    "horizon_length = 12.5\n";
 
 Scenario FullScenario() {
   Scenario s;
@@ -140,27 +134,30 @@ Scenario FullScenario() {
   s.registration_midpoint = 0.45;
   s.registration_steepness = 10;
   s.links_per_keyframe = 3;
-  s.odometry_sigma = {0.03, 0.04, 0.006, 0.002, 0.003, 0.005};
-  s.depth_sigma = 0.02;
-  s.attitude_sigma = 0.003;
-  s.registration_sigma = {0.02, 0.03, 0.004};
-  s.threshold = 0.02;
+  s.sensors.odometry_sigma = {0.03, 0.04, 0.006, 0.002, 0.003, 0.005};
+  s.sensors.depth_sigma = 0.02;
+  s.sensors.attitude_sigma = 0.003;
+  s.sensors.registration_sigma = {0.02, 0.03, 0.004};
+  s.uncertainty_threshold = 0.02;
   s.plan_every = 6;
   s.lookahead = 5;
   s.det_every = 3;
   s.pdn_trigger = 0.8;
-  s.alpha = 0.8;
-  s.d_upper = 50;
-  s.beta = 25;
-  s.max_edge = 2.5;
-  s.near_radius = 3.5;
-  s.min_link_probability = 0.2;
-  s.iterations = 300;
-  s.budget_ms = 0;
-  s.gp_refit_every = 7;
+  RrgPlannerOptions& planner = s.active_slam.planner;
+  planner.alpha = 0.8;
+  planner.max_revisit_distance = 50;
+  planner.max_candidates_per_vertex = 25;
+  planner.max_edge_length = 2.5;
+  planner.near_radius = 3.5;
+  planner.min_link_probability = 0.2;
+  planner.expected_uncertainty_samples = 16;
+  s.active_slam.iterations = 300;
+  s.active_slam.budget_ms = 0;
+  s.active_slam.fit_gp_every = 7;
+  s.active_slam.gp.kernel_form = KernelForm::kIsotropic;
+  s.active_slam.warm_start = true;
   s.false_registration_rate = 0.05;
   s.screen_registrations = 0;
-  s.warm_start = 1;
   s.link_oracle = 1;
   s.horizon = 12.5;
   return s;
@@ -170,6 +167,41 @@ TEST(ScenarioFile, FullFileSetsEveryField) {
   const StatusOr<Scenario> parsed = Parse(kFullFile);
   ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
   ExpectSameScenario(*parsed, FullScenario());
+}
+
+// The keys of earlier releases read the same fields (with a warning naming the key to use).
+TEST(ScenarioFile, TheKeysOfEarlierReleasesStillRead) {
+  const StatusOr<Scenario> parsed = Parse(
+      "threshold = 0.02\nd_upper = 50\nbeta = 25\nmax_edge = 2.5\nnear_radius = 3.5\n"
+      "gp_refit_every = 7\nhorizon = 12.5\nspeed = 0.3\n");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  EXPECT_EQ(parsed->uncertainty_threshold, 0.02);
+  EXPECT_EQ(parsed->active_slam.planner.max_revisit_distance, 50);
+  EXPECT_EQ(parsed->active_slam.planner.max_candidates_per_vertex, 25);
+  EXPECT_EQ(parsed->active_slam.planner.max_edge_length, 2.5);
+  EXPECT_EQ(parsed->active_slam.fit_gp_every, 7);
+  EXPECT_EQ(parsed->horizon, 12.5);
+  EXPECT_EQ(parsed->speed, 0.3);  // the world's key, not the planner's vehicle_speed
+  const StatusOr<Scenario> twice = Parse("beta = 25\nmax_candidates_per_vertex = 20\n");
+  ASSERT_FALSE(twice.ok());
+  EXPECT_NE(twice.status().message().find("repeats the key"), std::string::npos)
+      << twice.status().message();
+}
+
+// A planner setting the simulator takes from the scenario is refused, naming the key.
+TEST(ScenarioFile, RefusesThePlannerSettingsTheScenarioDerives) {
+  for (const std::string& key : ScenarioDerivedPlannerKeys()) {
+    if (key == "horizon_length" || key == "uncertainty_threshold" || key == "keyframe_spacing" ||
+        key == "trackline_spacing" || key == "footprint" || key == "odometry_sigma" ||
+        key == "registration_sigma" || key == "depth_sigma" || key == "attitude_sigma") {
+      continue;  // the scenario's own keys of the same name
+    }
+    const StatusOr<Scenario> parsed = Parse(key + " = 1\n");
+    ASSERT_FALSE(parsed.ok()) << key;
+    EXPECT_NE(parsed.status().message().find("'" + key + "' is a planner setting the simulator takes"),
+              std::string::npos)
+        << parsed.status().message();
+  }
 }
 
 TEST(ScenarioFile, EmptyFileIsTheDefaultScenario) {
@@ -191,8 +223,8 @@ TEST(ScenarioFile, CommentsWhitespaceAndCrlf) {
   ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
   EXPECT_EQ(parsed->name, "spaced name");
   EXPECT_EQ(parsed->length_u, 12.0);
-  EXPECT_EQ(parsed->odometry_sigma, (std::array<double, 6>{0.1, 0.2, 0.3, 0.4, 0.5, 0.6}));
-  EXPECT_EQ(parsed->beta, 30);
+  EXPECT_EQ(parsed->sensors.odometry_sigma, (std::array<double, 6>{0.1, 0.2, 0.3, 0.4, 0.5, 0.6}));
+  EXPECT_EQ(parsed->active_slam.planner.max_candidates_per_vertex, 30);
   ASSERT_EQ(parsed->patches.size(), 1u);
   EXPECT_EQ(parsed->patches[0].saliency, 1.0);
 }
@@ -202,13 +234,13 @@ TEST(ScenarioFile, BaseAndOverrides) {
       "# starts from a built-in\n"
       "base = hull-patches\n"
       "name = my-hull\n"
-      "d_upper = 80\n"
+      "max_revisit_distance = 80\n"
       "iterations = 50\n");
   ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
   Scenario expected = BuiltinScenario("hull-patches").value();
   expected.name = "my-hull";
-  expected.d_upper = 80;
-  expected.iterations = 50;
+  expected.active_slam.planner.max_revisit_distance = 80;
+  expected.active_slam.iterations = 50;
   ExpectSameScenario(*parsed, expected);
 }
 
@@ -217,7 +249,7 @@ TEST(ScenarioFile, BaseKeepsTheBuiltinName) {
   ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
   EXPECT_EQ(parsed->name, "hull-large");
   EXPECT_EQ(parsed->kind, SurveyKind::kHull);
-  EXPECT_EQ(parsed->alpha, 0.5);
+  EXPECT_EQ(parsed->active_slam.planner.alpha, 0.5);
   EXPECT_EQ(parsed->patches.size(), BuiltinScenario("hull-large")->patches.size());
 }
 
@@ -271,9 +303,9 @@ TEST(ScenarioFile, FormatRoundTripsEveryFieldAndAwkwardNumbers) {
   s.length_v = 1.0 / 3.0;
   s.trackline_spacing = 1e-300;
   s.depth = 0.0;
-  s.threshold = 4.9406564584124654e-324;  // the smallest subnormal
-  s.d_upper = 1.7976931348623157e308;
-  s.odometry_sigma = {std::nextafter(1.0, 2.0), 2.0 / 3.0, 1e-17, 123456789.123456789, 5e-5, 0.7};
+  s.uncertainty_threshold = 4.9406564584124654e-324;  // the smallest subnormal
+  s.active_slam.planner.max_revisit_distance = 1.7976931348623157e308;
+  s.sensors.odometry_sigma = {std::nextafter(1.0, 2.0), 2.0 / 3.0, 1e-17, 123456789.123456789, 5e-5, 0.7};
   s.patches = {{-1.0 / 7.0, -0.0, 1e9, 2.5, 0.1 + 0.7}};
   const std::string text = FormatScenario(s);
   const StatusOr<Scenario> parsed = Parse(text);
@@ -300,7 +332,7 @@ TEST(ScenarioFile, HorizonOfOneTrackline) {
   EXPECT_FALSE(parsed->horizon.has_value());
   EXPECT_EQ(parsed->HorizonLength(), 12.5);
   const std::string text = FormatScenario(*parsed);
-  EXPECT_NE(text.find("horizon = trackline\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("horizon_length = trackline\n"), std::string::npos) << text;
   const StatusOr<Scenario> again = Parse(text);
   ASSERT_TRUE(again.ok()) << again.status().ToString();
   ExpectSameScenario(*again, *parsed);
@@ -335,7 +367,7 @@ TEST(ScenarioFile, RefusesMalformedLines) {
       {"overflow", "speed = 1e999\n", 1, {"speed", "'1e999'", "out of the range"}},
       {"hex", "speed = 0x10\n", 1, {"speed", "'0x10'", "not a number"}},
       {"fractional int", "beta = 2.5\n", 1, {"beta", "'2.5'", "not an integer"}},
-      {"int overflow", "iterations = 99999999999\n", 1, {"iterations", "'99999999999'", "out of the range"}},
+      {"int overflow", "iterations = 99999999999\n", 1, {"iterations", "'99999999999'", "range of int"}},
       {"text int", "det_every = two\n", 1, {"det_every", "'two'", "not an integer"}},
       {"bad kind", "kind = ocean\n", 1, {"kind", "'ocean'", "seafloor or hull"}},
       {"bad hull tracklines", "hull_tracklines = diagonal\n", 1, {"hull_tracklines", "'diagonal'", "horizontal or vertical"}},

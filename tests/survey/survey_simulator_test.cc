@@ -27,9 +27,9 @@ Scenario SmallScenario() {
   s.length_u = 6.0;
   s.length_v = 1.8;
   s.patches = {{-1.0, -1.0, 7.0, 0.3, 0.85}};
-  s.threshold = 2e-5;
-  s.iterations = 5;
-  s.budget_ms = 0.0;
+  s.uncertainty_threshold = 2e-5;
+  s.active_slam.iterations = 5;
+  s.active_slam.budget_ms = 0.0;
   s.plan_every = 3.0;
   return s;
 }
@@ -122,9 +122,9 @@ TEST(SurveySimulatorTest, PdnRevisitsOnlyAboveTheThreshold) {
   const SurveyResult result = Simulate(scenario, Strategy::kPdn, 1);
   ASSERT_FALSE(result.revisits.empty()) << "the threshold is low enough to be exceeded";
   for (const RevisitRecord& revisit : result.revisits) {
-    EXPECT_GT(revisit.uncertainty_at_start, scenario.threshold);
+    EXPECT_GT(revisit.uncertainty_at_start, scenario.uncertainty_threshold);
   }
-  scenario.threshold = 1.0;  // never exceeded
+  scenario.uncertainty_threshold = 1.0;  // never exceeded
   EXPECT_TRUE(Simulate(scenario, Strategy::kPdn, 1).revisits.empty());
 }
 
@@ -139,7 +139,7 @@ TEST(SurveySimulatorTest, ProposedPlansAtTracklineEndsAndRecordsOutcomes) {
     SCOPED_TRACE("event " + std::to_string(i));
     EXPECT_GT(event.candidates_propagated, 0);
     EXPECT_GE(event.candidates_processed, 1);
-    EXPECT_EQ(event.iterations, scenario.iterations);
+    EXPECT_EQ(event.iterations, scenario.active_slam.iterations);
     EXPECT_TRUE(event.action == "explore" || event.action == "revisit");
     EXPECT_GT(event.predicted_uncertainty, 0.0);
     const bool outcome = std::isfinite(event.actual_uncertainty);
@@ -249,8 +249,8 @@ TEST(SurveySimulatorTest, HullSurveyRunsInItsVerticalPlane) {
   Scenario scenario = ValueOrDie(BuiltinScenario("hull-patches"));
   scenario.length_u = 6.0;
   scenario.length_v = 1.5;
-  scenario.iterations = 10;
-  scenario.budget_ms = 0.0;
+  scenario.active_slam.iterations = 10;
+  scenario.active_slam.budget_ms = 0.0;
   const SurveyResult result = Simulate(scenario, Strategy::kProposed, 1);
   ASSERT_FALSE(result.planning_events.empty());
   for (const KeyframeRecord& k : result.keyframes) {

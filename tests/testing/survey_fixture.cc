@@ -10,21 +10,25 @@
 #include "oasis/factors/depth_factor.h"
 #include "oasis/planning/camera_mount.h"
 #include "oasis/planning/saliency_gp_fit.h"
+#include "oasis/plugins/active_slam_settings.h"
 
 namespace oasis::testing {
 
 Pose3 DownLookingCamera() { return CameraExtrinsic(CameraMount::kDown); }
 
-Matrix6d OdometryInformation() {
-  Vector6d sigma;
-  sigma << 0.05, 0.05, 0.01, 0.002, 0.002, 0.01;  // per 0.5 m step
-  return sigma.cwiseInverse().cwiseAbs2().asDiagonal();
+SensorModel FixtureSensors() {
+  SensorModel sensors;
+  sensors.odometry_sigma = {0.05, 0.05, 0.01, 0.002, 0.002, 0.01};  // per 0.5 m step
+  sensors.registration_sigma = {0.02, 0.02, 0.01};
+  sensors.depth_sigma = 0.01;
+  sensors.attitude_sigma = 0.0031622776601683794;  // 1/√1e5
+  return sensors;
 }
 
+Matrix6d OdometryInformation() { return FixtureSensors().OdometryInformation(); }
+
 Eigen::Matrix<double, 5, 5> RegistrationInformation() {
-  Eigen::Matrix<double, 5, 1> sigma;
-  sigma << 0.02, 0.02, 0.01, 0.01, 0.01;
-  return sigma.cwiseInverse().cwiseAbs2().asDiagonal();
+  return FixtureSensors().RegistrationInformation();
 }
 
 std::unique_ptr<SurveyFixture> MakeSurveyFixture(const SurveyFixtureOptions& options) {
@@ -46,8 +50,8 @@ std::unique_ptr<SurveyFixture> MakeSurveyFixture(const SurveyFixtureOptions& opt
   for (int i = 0; i < n; ++i) {
     EXPECT_TRUE(graph.AddNode(i, fixture->keyframes[i], NodeMetadata{double(i), fixture->saliency[i]})
                     .ok());
-    auto depth = DepthFactor::Create(options.depth, 1e4);
-    auto attitude = AttitudeFactor::Create(0.0, 0.0, Eigen::Matrix2d::Identity() * 1e5);
+    auto depth = DepthFactor::Create(options.depth, FixtureSensors().DepthInformation());
+    auto attitude = AttitudeFactor::Create(0.0, 0.0, FixtureSensors().AttitudeInformation());
     EXPECT_TRUE(graph.AddFactor(std::make_shared<DepthFactor>(*depth), {i}).ok());
     EXPECT_TRUE(graph.AddFactor(std::make_shared<AttitudeFactor>(*attitude), {i}).ok());
     if (i > 0) {
@@ -75,48 +79,47 @@ std::unique_ptr<SurveyFixture> MakeSurveyFixture(const SurveyFixtureOptions& opt
     }
   }
 
-  PlanningProblem& problem = fixture->problem;
   auto snapshot = graph.TakeSnapshot();
   EXPECT_TRUE(snapshot.ok()) << snapshot.status().ToString();
-  problem.snapshot = *snapshot;
-  problem.current_node = n - 1;
+  PlanningInputs inputs;
+  inputs.snapshot = *snapshot;
+  inputs.current_node = n - 1;
   // The nominal policy: across to the next trackline, then along it.
   const Pose3& last = fixture->keyframes.back();
   const double direction = options.tracklines % 2 == 0 ? 1.0 : -1.0;  // next line's heading in x
   for (int k = 1; k <= 4; ++k) {
-    problem.lookahead.emplace_back(last.translation + Eigen::Vector3d(0.0, 0.5 * k, 0.0),
-                                   last.rotation);
+    inputs.lookahead.emplace_back(last.translation + Eigen::Vector3d(0.0, 0.5 * k, 0.0),
+                                  last.rotation);
   }
   for (int k = 1; k <= 4; ++k) {
-    problem.lookahead.emplace_back(
-        problem.lookahead[3].translation + Eigen::Vector3d(direction * 0.5 * k, 0.0, 0.0),
+    inputs.lookahead.emplace_back(
+        inputs.lookahead[3].translation + Eigen::Vector3d(direction * 0.5 * k, 0.0, 0.0),
         last.rotation);
   }
-  problem.region.origin = Eigen::Vector3d(0.0, 0.0, options.depth);
-  problem.region.length_u = (per_line - 1) * options.keyframe_spacing;
-  problem.region.length_v = options.tracklines * options.trackline_spacing;
 
-  SaliencyGpOptions gp_options;
-  gp_options.keyframe_spacing = options.keyframe_spacing;
-  gp_options.trackline_spacing = options.trackline_spacing;
+  ActiveSlamSettings settings;
+  settings.gp.keyframe_spacing = options.keyframe_spacing;
+  settings.gp.trackline_spacing = options.trackline_spacing;
   std::vector<Eigen::Vector3d> positions;
   for (const Pose3& keyframe : fixture->keyframes) positions.push_back(keyframe.translation);
-  auto fitted = FitSaliencyGpHyperparameters(gp_options, positions, fixture->saliency,
+  auto fitted = FitSaliencyGpHyperparameters(settings.gp, positions, fixture->saliency,
                                              SaliencyGpFitOptions{});
   EXPECT_TRUE(fitted.ok()) << fitted.status().ToString();
   auto gp = SaliencyGp::Create(*fitted);
   EXPECT_TRUE(gp.ok());
   EXPECT_TRUE(gp->Train(positions, fixture->saliency).ok());
-  problem.saliency = std::make_shared<SaliencyGp>(std::move(gp).value());
-  problem.link_model = GenerousLinkModel();
+  inputs.saliency = std::make_shared<SaliencyGp>(std::move(gp).value());
+  inputs.link_model = GenerousLinkModel();
 
-  problem.T_v_c = DownLookingCamera();
-  problem.footprint_radius = options.footprint_radius;
-  problem.odometry_information = OdometryInformation();
-  problem.odometry_step_length = options.keyframe_spacing;
-  problem.registration_information = RegistrationInformation();
-  problem.depth_information = 1e4;
-  problem.attitude_information = Eigen::Matrix2d::Identity() * 1e5;
+  settings.camera = CameraMount::kDown;
+  settings.footprint = options.footprint_radius;
+  settings.sensors = FixtureSensors();
+  // The tracklines' rectangle, in the plane of the current pose.
+  settings.region = std::array<double, 4>{0.0, 0.0, (per_line - 1) * options.keyframe_spacing,
+                                          options.tracklines * options.trackline_spacing};
+  auto problem = MakePlanningProblem(settings, std::move(inputs));
+  EXPECT_TRUE(problem.ok()) << problem.status().ToString();
+  fixture->problem = std::move(problem).value();
   return fixture;
 }
 

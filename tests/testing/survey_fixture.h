@@ -11,6 +11,7 @@
 #include "oasis/planning/link_model.h"
 #include "oasis/planning/planning_problem.h"
 #include "oasis/planning/saliency_gp.h"
+#include "oasis/planning/sensor_model.h"
 
 namespace oasis::testing {
 
@@ -34,6 +35,8 @@ struct SurveyFixture {
 
 // The down-looking camera: optical axis along the vehicle's −z.
 Pose3 DownLookingCamera();
+// The fixture's sensors (SensorModel's defaults, attitude 1/√1e5 rad) and their information.
+SensorModel FixtureSensors();
 Matrix6d OdometryInformation();
 Eigen::Matrix<double, 5, 5> RegistrationInformation();
 

@@ -1,6 +1,7 @@
 #include "oasis/core/number_text.h"
 
 #include <charconv>
+#include <system_error>
 
 namespace oasis {
 
@@ -31,5 +32,25 @@ void AppendExactNumbers(const double* values, int count, std::string* text) {
     AppendExactNumber(values[i], text);
   }
 }
+
+namespace {
+
+template <typename T>
+std::optional<T> ParseWhole(std::string_view text) {
+  if (!text.empty() && text.front() == '+') {  // from_chars refuses a leading '+'
+    text.remove_prefix(1);
+    if (!text.empty() && (text.front() == '-' || text.front() == '+')) return std::nullopt;
+  }
+  if (text.empty()) return std::nullopt;
+  T value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::optional<double> ParseNumber(std::string_view text) { return ParseWhole<double>(text); }
+std::optional<int> ParseInteger(std::string_view text) { return ParseWhole<int>(text); }
 
 }  // namespace oasis

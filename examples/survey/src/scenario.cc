@@ -83,35 +83,27 @@ Status Scenario::Validate() const {
              false_registration_rate >= 0.0 && false_registration_rate <= 1.0, "in [0, 1]")
       .Check("screen_registrations", screen_registrations,
              screen_registrations == 0 || screen_registrations == 1, "0 or 1")
-      .Check("depth_sigma", depth_sigma, depth_sigma > 0.0, "> 0")
-      .Check("attitude_sigma", attitude_sigma, attitude_sigma > 0.0, "> 0")
-      .Check("threshold", threshold, threshold > 0.0, "> 0")
+      .Check("depth_sigma", sensors.depth_sigma, sensors.depth_sigma > 0.0, "> 0")
+      .Check("attitude_sigma", sensors.attitude_sigma, sensors.attitude_sigma > 0.0, "> 0")
+      .Check("uncertainty_threshold", uncertainty_threshold, uncertainty_threshold > 0.0, "> 0")
       .Check("plan_every", plan_every, plan_every > 0.0, "> 0")
       .Check("lookahead", lookahead, lookahead > 0.0, "> 0")
       .Check("det_every", det_every, det_every >= 1, ">= 1")
       .Check("pdn_trigger", pdn_trigger, pdn_trigger > 0.0, "> 0")
-      .Check("alpha", alpha, alpha >= 0.0 && alpha <= 1.0, "in [0, 1]")
-      .Check("d_upper", d_upper, d_upper > 0.0, "> 0")
-      .Check("beta", beta, beta >= 1, ">= 1")
-      .Check("max_edge", max_edge, max_edge > 0.0, "> 0")
-      .Check("near_radius", near_radius, near_radius >= max_edge, ">= max_edge")
-      .Check("min_link_probability", min_link_probability,
-             min_link_probability >= 0.0 && min_link_probability <= 1.0, "in [0, 1]")
-      .Check("iterations", iterations, iterations >= 1, ">= 1")
-      .Check("budget_ms", budget_ms, budget_ms >= 0.0, ">= 0")
-      .Check("gp_refit_every", gp_refit_every, gp_refit_every >= 1, ">= 1")
-      .Check("warm_start", warm_start, warm_start == 0 || warm_start == 1, "0 or 1")
+      .Check("iterations", active_slam.iterations, active_slam.iterations >= 1, ">= 1")
       .Check("link_oracle", link_oracle, link_oracle == 0 || link_oracle == 1, "0 or 1")
-      .Check("horizon", HorizonLength(), HorizonLength() >= 0.0 && std::isfinite(HorizonLength()),
-             "finite and >= 0");
+      .Check("horizon_length", HorizonLength(),
+             HorizonLength() >= 0.0 && std::isfinite(HorizonLength()), "finite and >= 0");
   for (int i = 0; i < 6; ++i) {
-    c.Check("odometry_sigma", odometry_sigma[i], odometry_sigma[i] > 0.0, "> 0 (all six)");
+    c.Check("odometry_sigma", sensors.odometry_sigma[i], sensors.odometry_sigma[i] > 0.0,
+            "> 0 (all six)");
   }
   for (int i = 0; i < 3; ++i) {
-    c.Check("registration_sigma", registration_sigma[i], registration_sigma[i] > 0.0,
-            "> 0 (all three)");
+    c.Check("registration_sigma", sensors.registration_sigma[i],
+            sensors.registration_sigma[i] > 0.0, "> 0 (all three)");
   }
   OASIS_RETURN_IF_ERROR(c.status());
+  OASIS_RETURN_IF_ERROR(active_slam.Validate().WithContext("scenario '" + name + "': planner"));
   for (size_t i = 0; i < patches.size(); ++i) {
     const SaliencyPatch& p = patches[i];
     const std::string which = "scenario '" + name + "': patch " + std::to_string(i + 1) + " ";
@@ -129,6 +121,24 @@ Status Scenario::Validate() const {
   return Status::Ok();
 }
 
+ActiveSlamSettings DefaultScenarioPlanner() {
+  ActiveSlamSettings settings;
+  settings.iterations = 200;
+  settings.budget_ms = 1000.0;
+  settings.fit_gp_every = 5;
+  return settings;
+}
+
+const std::vector<std::string>& ScenarioDerivedPlannerKeys() {
+  static const std::vector<std::string> keys = {
+      "uncertainty_threshold", "pose_spacing",      "max_links_per_pose", "link_order",
+      "seed",                  "horizon_length",    "keyframe_spacing",   "trackline_spacing",
+      "survey_heading",        "survey_plane",      "footprint",          "min_link_age",
+      "vehicle_speed",         "odometry_sigma",    "registration_sigma", "depth_sigma",
+      "attitude_sigma",        "camera",            "region",             "region_margin"};
+  return keys;
+}
+
 std::vector<std::string> BuiltinScenarioNames() {
   return {"basin-alternating", "basin-band", "hull-patches", "hull-large"};
 }
@@ -142,9 +152,9 @@ StatusOr<Scenario> BuiltinScenario(const std::string& name) {
     s.length_v = 3.6;
     s.trackline_spacing = 0.6;
     s.patches = {{-1.0, -1.0, 11.0, 0.9, 0.85}};
-    s.d_upper = 10.0;  // our calibration: the basin is 10 m long (the paper: 40; see the note)
+    s.active_slam.planner.max_revisit_distance = 10.0;  // our calibration: the basin is 10 m long (the paper: 40; see the note)
     // open-loop final U 6.1e-5 (median of seeds 1-5): ends at 1.65x, crosses at ~35%
-    s.threshold = 3.7e-5;
+    s.uncertainty_threshold = 3.7e-5;
   } else if (name == "basin-alternating") {
     // METHOD §8: ~15 m × 6 m, ~8 tracklines, offset salient and non-salient rectangles: each
     // trackline is salient over every other 3.75 m cell (2.25 m of it, centred), offset by one
@@ -161,7 +171,7 @@ StatusOr<Scenario> BuiltinScenario(const std::string& name) {
       }
     }
     // open-loop final U 1.15e-4 (median of seeds 1-5): ends at 1.44x, crosses at ~30-40%
-    s.threshold = 8.0e-5;
+    s.uncertainty_threshold = 8.0e-5;
   } else if (name == "hull-patches") {
     // METHOD §8: a hull section ~20 m × 6 m deep, salient patches, one at ~4 m depth. Vertical
     // lanes 1.5 m apart (chart u: depth below 0.5 m, v: along the hull).
@@ -174,8 +184,8 @@ StatusOr<Scenario> BuiltinScenario(const std::string& name) {
     s.footprint = 2.0;
     s.patches = {{-0.5, 1.0, 2.0, 4.0, 0.85}, {3.0, 9.0, 4.5, 12.0, 0.85}, {0.5, 16.0, 2.5, 19.0, 0.8}};
     // open-loop final U 1.32e-4 (median of seeds 1-5): ends at 1.65x, crosses at ~45%
-    s.threshold = 8.0e-5;
-    s.d_upper = 100.0;
+    s.uncertainty_threshold = 8.0e-5;
+    s.active_slam.planner.max_revisit_distance = 100.0;
   } else if (name == "hull-large") {
     // METHOD §8: a hull ~50 m × 8 m deep, mixed saliency; vertical lanes 2 m apart.
     s.kind = SurveyKind::kHull;
@@ -190,9 +200,9 @@ StatusOr<Scenario> BuiltinScenario(const std::string& name) {
                  {5.0, 26.0, 9.0, 31.0, 0.75}, {1.0, 34.0, 4.0, 36.0, 0.5}, {-1.0, 40.0, 3.0, 46.0, 0.85},
                  {6.0, 44.0, 9.0, 49.0, 0.7}};
     // open-loop final U 2.23e-4 (median of seeds 1-5): ends at 1.65x, crosses at ~50%
-    s.threshold = 1.35e-4;
-    s.alpha = 0.75;
-    s.d_upper = 100.0;
+    s.uncertainty_threshold = 1.35e-4;
+    s.active_slam.planner.alpha = 0.75;
+    s.active_slam.planner.max_revisit_distance = 100.0;
     s.plan_every = 10.0;
   } else {
     std::string names;

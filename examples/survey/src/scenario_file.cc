@@ -6,17 +6,23 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <system_error>
 #include <vector>
+
+#include <glog/logging.h>
 
 #include "oasis/core/number_text.h"
 
 namespace oasis::survey {
 namespace {
 
-enum class KeyType { kBase, kName, kKind, kHullTracklines, kDouble, kInt, kOdometrySigma, kRegistrationSigma, kPatch, kPatches, kHorizon };
+enum class KeyType {
+  kBase, kName, kKind, kHullTracklines, kDouble, kInt, kSensorSigma, kOdometrySigma,
+  kRegistrationSigma, kPatch, kPatches, kPlanner, kHorizon
+};
 
 // One key of the format. The table's order is the order FormatScenario writes them in, each
 // `section` (if any) as a comment before its key.
@@ -26,6 +32,7 @@ struct Key {
   double Scenario::*real = nullptr;
   int Scenario::*integer = nullptr;
   const char* section = nullptr;
+  double SensorModel::*sensor = nullptr;
 };
 
 Key Real(const char* key, double Scenario::*member, const char* section = nullptr) {
@@ -36,6 +43,9 @@ Key Integer(const char* key, int Scenario::*member, const char* section = nullpt
 }
 Key Special(const char* key, KeyType type, const char* section = nullptr) {
   return {key, type, nullptr, nullptr, section};
+}
+Key Sensor(const char* key, double SensorModel::*member) {
+  return {key, KeyType::kSensorSigma, nullptr, nullptr, nullptr, member};
 }
 
 const std::vector<Key>& Keys() {
@@ -64,35 +74,61 @@ const std::vector<Key>& Keys() {
       Real("false_registration_rate", &Scenario::false_registration_rate),
       Integer("screen_registrations", &Scenario::screen_registrations, "SLAM"),
       Special("odometry_sigma", KeyType::kOdometrySigma, "Sensor noise (1 sigma)"),
-      Real("depth_sigma", &Scenario::depth_sigma),
-      Real("attitude_sigma", &Scenario::attitude_sigma),
+      Sensor("depth_sigma", &SensorModel::depth_sigma),
+      Sensor("attitude_sigma", &SensorModel::attitude_sigma),
       Special("registration_sigma", KeyType::kRegistrationSigma),
-      Real("threshold", &Scenario::threshold, "Mission"),
+      Real("uncertainty_threshold", &Scenario::uncertainty_threshold, "Mission"),
       Real("plan_every", &Scenario::plan_every),
       Real("lookahead", &Scenario::lookahead),
       Integer("det_every", &Scenario::det_every),
       Real("pdn_trigger", &Scenario::pdn_trigger),
-      Real("alpha", &Scenario::alpha, "Planner"),
-      Real("d_upper", &Scenario::d_upper),
-      Integer("beta", &Scenario::beta),
-      Real("max_edge", &Scenario::max_edge),
-      Real("near_radius", &Scenario::near_radius),
-      Real("min_link_probability", &Scenario::min_link_probability),
-      Integer("iterations", &Scenario::iterations),
-      Real("budget_ms", &Scenario::budget_ms),
-      Integer("gp_refit_every", &Scenario::gp_refit_every),
-      Integer("warm_start", &Scenario::warm_start),
+      // Every ActiveSlamSettings key but those the simulator derives (ScenarioPlannerKeys).
+      Special("planner", KeyType::kPlanner, "Planner (ActiveSlamSettings)"),
+      Special("horizon_length", KeyType::kHorizon),
       Integer("link_oracle", &Scenario::link_oracle),
-      Special("horizon", KeyType::kHorizon),
   };
   return keys;
 }
 
 const Key* FindKey(std::string_view name) {
   for (const Key& key : Keys()) {
-    if (name == key.key) return &key;
+    if (name == key.key && key.type != KeyType::kPlanner) return &key;
   }
   return nullptr;
+}
+
+// The ActiveSlamSettings keys a scenario file gives: all but those the simulator sets from the
+// scenario (ScenarioDerivedPlannerKeys), in the settings' order.
+const std::vector<std::string>& ScenarioPlannerKeys() {
+  static const std::vector<std::string> keys = [] {
+    const std::vector<std::string>& derived = ScenarioDerivedPlannerKeys();
+    std::vector<std::string> given;
+    for (const ActiveSlamSettings::Key& key : ActiveSlamSettings::Keys()) {
+      if (std::find(derived.begin(), derived.end(), key.name) == derived.end()) given.push_back(key.name);
+    }
+    return given;
+  }();
+  return keys;
+}
+
+bool Contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The keys of earlier releases: the scenario's own, then the settings' (but for the world's keys
+// of the same name, such as `speed`).
+std::optional<std::string> RenamedKey(const std::string& key) {
+  static const std::pair<const char*, const char*> kScenarioRenames[] = {
+      {"threshold", "uncertainty_threshold"}, {"horizon", "horizon_length"},
+      {"gp_refit_every", "fit_gp_every"}};
+  for (const auto& [old_key, new_key] : kScenarioRenames) {
+    if (key == old_key) return std::string(new_key);
+  }
+  if (FindKey(key) != nullptr) return std::nullopt;
+  for (const auto& [old_key, new_key] : ActiveSlamSettings::RenamedKeys()) {
+    if (key == old_key) return new_key;
+  }
+  return std::nullopt;
 }
 
 bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -193,8 +229,20 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
     if (key_text.empty()) {
       return InvalidArgumentError(at.Where() + ": '" + std::string(line) + "' has no key before '='");
     }
-    const std::string key(key_text);
+    std::string key(key_text);
+    const std::string as_written = key;
+    if (const std::optional<std::string> renamed = RenamedKey(key)) {
+      LOG(WARNING) << at.Where() << ": key '" << key << "' is deprecated: use '" << *renamed << "'";
+      key = *renamed;
+    }
     const Key* entry = FindKey(key);
+    static const Key kPlannerKey = Special("planner", KeyType::kPlanner);
+    if (entry == nullptr && Contains(ScenarioPlannerKeys(), key)) entry = &kPlannerKey;
+    if (entry == nullptr && Contains(ScenarioDerivedPlannerKeys(), key)) {
+      return InvalidArgumentError(at.Where() + ": key '" + key +
+                                  "' is a planner setting the simulator takes from the scenario "
+                                  "itself (docs/scenario_file.md)");
+    }
     if (entry == nullptr) {
       return InvalidArgumentError(at.Where() + ": unknown key '" + key + "' in '" + std::string(line) +
                                   "' (docs/scenario_file.md lists the keys)");
@@ -260,6 +308,19 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
       case KeyType::kInt:
         if (const char* problem = ParseInteger(value, &(scenario.*entry->integer))) return at.Error(key, value, problem);
         break;
+      case KeyType::kSensorSigma:
+        if (const char* problem = ParseReal(value, &(scenario.sensors.*entry->sensor))) {
+          return at.Error(key, value, problem);
+        }
+        break;
+      case KeyType::kPlanner: {
+        PluginConfig one;
+        OASIS_RETURN_IF_ERROR(one.Set(key, std::string(value)).WithContext(at.Where()));
+        const std::string where =
+            at.Where() + (as_written != key ? ": key '" + as_written + "'" : std::string());
+        OASIS_RETURN_IF_ERROR(scenario.active_slam.ReadFrom(one).WithContext(where));
+        break;
+      }
       case KeyType::kOdometrySigma:
       case KeyType::kRegistrationSigma: {
         const bool odometry = entry->type == KeyType::kOdometrySigma;
@@ -269,9 +330,9 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
                      : ParseList(value, 3, "azimuth, elevation, rotation", &values);
         if (!problem.empty()) return at.Error(key, value, problem);
         if (odometry) {
-          std::copy(values.begin(), values.end(), scenario.odometry_sigma.begin());
+          std::copy(values.begin(), values.end(), scenario.sensors.odometry_sigma.begin());
         } else {
-          std::copy(values.begin(), values.end(), scenario.registration_sigma.begin());
+          std::copy(values.begin(), values.end(), scenario.sensors.registration_sigma.begin());
         }
         break;
       }
@@ -334,20 +395,30 @@ std::string FormatScenario(const Scenario& scenario) {
         out << "hull_tracklines = " << ToString(scenario.hull_tracklines) << "\n";
         break;
       case KeyType::kHorizon:
-        out << "horizon = " << (scenario.horizon ? ExactNumber(*scenario.horizon) : "trackline")
-            << "\n";
+        out << "horizon_length = "
+            << (scenario.horizon ? ExactNumber(*scenario.horizon) : "trackline") << "\n";
         break;
+      case KeyType::kPlanner: {
+        const PluginConfig planner = scenario.active_slam.ToConfig();
+        for (const std::string& name : ScenarioPlannerKeys()) {
+          if (planner.Has(name)) out << name << " = " << *planner.GetString(name) << "\n";
+        }
+        break;
+      }
       case KeyType::kDouble:
         out << key.key << " = " << ExactNumber(scenario.*key.real) << "\n";
         break;
       case KeyType::kInt:
         out << key.key << " = " << scenario.*key.integer << "\n";
         break;
+      case KeyType::kSensorSigma:
+        out << key.key << " = " << ExactNumber(scenario.sensors.*key.sensor) << "\n";
+        break;
       case KeyType::kOdometrySigma:
-        out << key.key << " = " << ExactNumberList(scenario.odometry_sigma.data(), 6, ", ") << "\n";
+        out << key.key << " = " << ExactNumberList(scenario.sensors.odometry_sigma.data(), 6, ", ") << "\n";
         break;
       case KeyType::kRegistrationSigma:
-        out << key.key << " = " << ExactNumberList(scenario.registration_sigma.data(), 3, ", ") << "\n";
+        out << key.key << " = " << ExactNumberList(scenario.sensors.registration_sigma.data(), 3, ", ") << "\n";
         break;
       case KeyType::kPatch:
         if (scenario.patches.empty()) out << "patches = none\n";

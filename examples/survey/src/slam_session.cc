@@ -17,20 +17,12 @@ constexpr double kStartSigma = 1e-3;
 constexpr double kChiSquare5Dof999 = 20.515;
 constexpr double kRegistrationLossScale = 3.0;
 
-template <int N>
-Eigen::Matrix<double, N, N> InformationOf(const Eigen::Matrix<double, N, 1>& sigmas) {
-  return sigmas.cwiseProduct(sigmas).cwiseInverse().asDiagonal();
-}
-
 }  // namespace
 
 SlamSession::SlamSession(const World& world, const Pose3& start)
     : world_(world), scenario_(world.scenario()), T_v_c_(world.CameraExtrinsic()), start_(start) {
-  const auto& o = scenario_.odometry_sigma;
-  odometry_information_ = InformationOf<6>((Vector6d() << o[0], o[1], o[2], o[3], o[4], o[5]).finished());
-  const auto& r = scenario_.registration_sigma;
-  registration_information_ =
-      InformationOf<5>((Eigen::Matrix<double, 5, 1>() << r[0], r[1], r[2], r[2], r[2]).finished());
+  odometry_information_ = scenario_.sensors.OdometryInformation();
+  registration_information_ = scenario_.sensors.RegistrationInformation();
 }
 
 Status SlamSession::AddKeyframe(NodeId id, const KeyframeMeasurement& measurement) {
@@ -55,12 +47,12 @@ Status SlamSession::AddKeyframe(NodeId id, const KeyframeMeasurement& measuremen
         graph_.AddRelativePose(latest_, id, measurement.odometry, scale * odometry_information_).status());
   }
   OASIS_ASSIGN_OR_RETURN(DepthFactor depth,
-                         DepthFactor::Create(measurement.depth, 1.0 / std::pow(scenario_.depth_sigma, 2)));
+                         DepthFactor::Create(measurement.depth, scenario_.sensors.DepthInformation()));
   OASIS_RETURN_IF_ERROR(graph_.AddFactor(std::make_shared<DepthFactor>(depth), {id}).status());
   OASIS_ASSIGN_OR_RETURN(
       AttitudeFactor attitude,
       AttitudeFactor::Create(measurement.roll, measurement.pitch,
-                             Eigen::Matrix2d::Identity() / std::pow(scenario_.attitude_sigma, 2)));
+                             scenario_.sensors.AttitudeInformation()));
   OASIS_RETURN_IF_ERROR(graph_.AddFactor(std::make_shared<AttitudeFactor>(attitude), {id}).status());
   latest_ = id;
   return Status::Ok();

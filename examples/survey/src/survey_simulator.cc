@@ -134,45 +134,29 @@ Status SurveySimulator::Impl::SetUpPlugin() {
   const Eigen::Vector2d a(R_w_s.col(0).dot(corner_a), R_w_s.col(1).dot(corner_a));
   const Eigen::Vector2d b(R_w_s.col(0).dot(corner_b), R_w_s.col(1).dot(corner_b));
   const Eigen::Vector2d low = a.cwiseMin(b), size = (a - b).cwiseAbs();
-  const double box[4] = {low.x(), low.y(), size.x(), size.y()};
-  const std::string region = ExactNumberList(box, 4, ",");
-  const char* plane_name = plane == SurveyPlane::kHorizontal ? "horizontal"
-                           : plane == SurveyPlane::kVertical ? "vertical"
-                                                             : "vertical_lanes";
-  PluginConfig config;
-  const std::vector<std::pair<std::string, std::string>> values = {
-      {"alpha", ExactNumber(s.alpha)},
-      {"threshold", ExactNumber(s.threshold)},
-      {"d_upper", ExactNumber(s.d_upper)},
-      {"beta", std::to_string(s.beta)},
-      {"max_edge", ExactNumber(s.max_edge)},
-      {"near_radius", ExactNumber(s.near_radius)},
-      {"spacing", ExactNumber(s.keyframe_spacing)},
-      {"links", std::to_string(s.links_per_keyframe)},
-      // SLAM tries the most salient overlapping keyframes (SlamSession::ProposeLinks).
-      {"link_order", "saliency"},
-      {"min_link_probability", ExactNumber(s.min_link_probability)},
-      {"seed", std::to_string(seed_)},
-      {"budget_ms", ExactNumber(s.budget_ms)},
-      {"iterations", std::to_string(s.iterations)},
-      {"keyframe_spacing", ExactNumber(s.keyframe_spacing)},
-      {"trackline_spacing", ExactNumber(s.trackline_spacing)},
-      {"survey_plane", plane_name},
-      {"fit_gp_every", std::to_string(s.gp_refit_every)},
-      {"warm_start", std::to_string(s.warm_start)},
-      {"horizon", ExactNumber(s.HorizonLength())},
-      {"footprint", ExactNumber(s.footprint)},
-      // SLAM tries no registration within 2·footprint of path back (SlamSession::ProposeLinks).
-      {"min_link_age", ExactNumber(2.0 * s.footprint / s.speed)},
-      {"speed", ExactNumber(s.speed)},
-      {"odometry_sigma", ExactNumberList(s.odometry_sigma.data(), 6, ",")},
-      {"registration_sigma", ExactNumberList(s.registration_sigma.data(), 3, ",")},
-      {"depth_sigma", ExactNumber(s.depth_sigma)},
-      {"attitude_sigma", ExactNumber(s.attitude_sigma)},
-      {"camera", seafloor ? "down" : "forward"},
-      {"region", region},
-  };
-  for (const auto& [key, value] : values) OASIS_RETURN_IF_ERROR(config.Set(key, value));
+  // The scenario's planner settings, with those the simulator takes from the scenario itself
+  // (ScenarioDerivedPlannerKeys).
+  ActiveSlamSettings settings = s.active_slam;
+  RrgPlannerOptions& planner = settings.planner;
+  planner.uncertainty_threshold = s.uncertainty_threshold;
+  planner.pose_spacing = s.keyframe_spacing;
+  planner.max_links_per_pose = s.links_per_keyframe;
+  // SLAM tries the most salient overlapping keyframes (SlamSession::ProposeLinks).
+  planner.link_order = LinkOrder::kSaliency;
+  planner.seed = seed_;
+  planner.horizon_length = s.HorizonLength();
+  settings.gp.keyframe_spacing = s.keyframe_spacing;
+  settings.gp.trackline_spacing = s.trackline_spacing;
+  settings.gp.survey_plane = plane;
+  settings.footprint = s.footprint;
+  // SLAM tries no registration within 2·footprint of path back (SlamSession::ProposeLinks).
+  settings.min_link_age = 2.0 * s.footprint / s.speed;
+  settings.vehicle_speed = s.speed;
+  settings.sensors = s.sensors;
+  settings.camera = seafloor ? CameraMount::kDown : CameraMount::kForward;
+  settings.region = {low.x(), low.y(), size.x(), size.y()};
+  // Through the plugin's config, as any host configures it.
+  const PluginConfig config = settings.ToConfig();
   OASIS_RETURN_IF_ERROR(host_.Add(std::move(plugin), config));
   OASIS_RETURN_IF_ERROR(host_.StartAll());
   plugin_ = host_.Find<ActiveSlamPlugin>(ActiveSlamPlugin::kName);
@@ -201,7 +185,7 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
     if (measurement.step_length < 1e-4) return false;
     // The vehicle really moves by the command perturbed in its own frame: T · Z · Exp(ε).
     const double scale = std::sqrt(measurement.step_length / scenario_.keyframe_spacing);
-    const auto& sigma = scenario_.odometry_sigma;
+    const auto& sigma = scenario_.sensors.odometry_sigma;
     const Eigen::Vector3d noise_translation(Gaussian(sigma[0]), Gaussian(sigma[1]), Gaussian(sigma[2]));
     const Eigen::Vector3d noise_rotation(Gaussian(sigma[3]), Gaussian(sigma[4]), Gaussian(sigma[5]));
     const Pose3 noise(scale * noise_translation, ExpQuaternion(scale * noise_rotation));
@@ -217,9 +201,9 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
   const double true_saliency = world_.TrueSaliencyAt(T_true_.translation);
   const Eigen::Vector3d rpy = RollPitchYaw(T_true_.rotation.toRotationMatrix());  // as AttitudeFactor measures
   const double roll = rpy.x(), pitch = rpy.y();
-  measurement.depth = T_true_.translation.z() + Gaussian(scenario_.depth_sigma);
-  measurement.roll = roll + Gaussian(scenario_.attitude_sigma);
-  measurement.pitch = pitch + Gaussian(scenario_.attitude_sigma);
+  measurement.depth = T_true_.translation.z() + Gaussian(scenario_.sensors.depth_sigma);
+  measurement.roll = roll + Gaussian(scenario_.sensors.attitude_sigma);
+  measurement.pitch = pitch + Gaussian(scenario_.sensors.attitude_sigma);
   if (imagery_ != nullptr) {
     const StatusOr<double> saliency = imagery_->Capture(id, T_true_);
     if (!saliency.ok()) return saliency.status().WithContext("image of keyframe " + std::to_string(id));
@@ -258,7 +242,7 @@ StatusOr<bool> SurveySimulator::Impl::StepTo(const Eigen::Vector3d& target, Mode
 StatusOr<CameraRegistrationMeasurement> SurveySimulator::Impl::Measure(const Pose3& T_target) {
   OASIS_ASSIGN_OR_RETURN(CameraRegistrationMeasurement measurement,
                          CameraRegistrationFactor::Predict(T_target, T_true_, T_v_c_));
-  const auto& sigma = scenario_.registration_sigma;
+  const auto& sigma = scenario_.sensors.registration_sigma;
   measurement.azimuth += Gaussian(sigma[0]);
   measurement.elevation = std::clamp(measurement.elevation + Gaussian(sigma[1]), -M_PI / 2, M_PI / 2);
   measurement.R_ca_cb =
@@ -400,7 +384,7 @@ Status SurveySimulator::Impl::Decide() {
     }
     case Strategy::kPdn: {
       const double uncertainty = result_.keyframes.back().uncertainty;
-      if (!survey_left || uncertainty <= scenario_.pdn_trigger * scenario_.threshold) return Status::Ok();
+      if (!survey_left || uncertainty <= scenario_.pdn_trigger * scenario_.uncertainty_threshold) return Status::Ok();
       if (!result_.revisits.empty() && exploration_since_revisit_ < scenario_.plan_every) return Status::Ok();
       return PlanPdn(current, uncertainty);
     }
@@ -428,8 +412,8 @@ Status SurveySimulator::Impl::PlanPdn(NodeId current, double uncertainty) {
   inputs.registration_information = slam_.registration_information();
   inputs.min_path_gap = 2.0 * scenario_.footprint;
   inputs.min_baseline = kMinimumRegistrationBaseline;
-  inputs.depth_sigma = scenario_.depth_sigma;
-  inputs.attitude_sigma = scenario_.attitude_sigma;
+  inputs.depth_sigma = scenario_.sensors.depth_sigma;
+  inputs.attitude_sigma = scenario_.sensors.attitude_sigma;
   OASIS_ASSIGN_OR_RETURN(const std::optional<PdnChoice> choice,
                          ChoosePdnTarget(*covariance, current, path_lengths_, pdn_link_model_, inputs));
   VLOG(1) << "PDN at keyframe " << current << ": U " << uncertainty
@@ -448,7 +432,7 @@ std::vector<Pose3> SurveySimulator::Impl::NominalPoses(double s_begin, double s_
   Eigen::Vector3d previous = start;
   for (const Eigen::Vector3d& corner : policy_.PathBetween(s_begin, s_end)) {
     const double leg = (corner - previous).norm();
-    const int pieces = static_cast<int>(std::ceil(leg / scenario_.max_edge - 1e-9));
+    const int pieces = static_cast<int>(std::ceil(leg / scenario_.active_slam.planner.max_edge_length - 1e-9));
     for (int k = 1; k <= pieces; ++k) {
       const Eigen::Vector3d point = previous + (corner - previous) * (static_cast<double>(k) / pieces);
       if (!poses.empty() && (point - poses.back().translation).norm() < 0.05) continue;
@@ -570,7 +554,7 @@ StatusOr<SurveyResult> SurveySimulator::Impl::Run(const ProgressCallback& progre
   result_.scenario = scenario_.name;
   result_.strategy = strategy_;
   result_.seed = seed_;
-  result_.threshold = scenario_.threshold;
+  result_.threshold = scenario_.uncertainty_threshold;
   if (strategy_ == Strategy::kProposed) OASIS_RETURN_IF_ERROR(SetUpPlugin());
 
   OASIS_ASSIGN_OR_RETURN(const bool started, StepTo(T_true_.translation, Mode::kExplore));

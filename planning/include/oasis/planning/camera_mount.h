@@ -5,7 +5,7 @@
 //            image x along −y, image y along −z
 #pragma once
 
-#include <string>
+#include <string_view>
 
 #include "oasis/core/pose3.h"
 #include "oasis/core/status.h"
@@ -14,8 +14,9 @@ namespace oasis {
 
 enum class CameraMount { kDown, kForward };
 
-// Parses "down" or "forward"; InvalidArgument names the text.
-StatusOr<CameraMount> ParseCameraMount(const std::string& name);
+// "down" / "forward", and back: InvalidArgument naming the text.
+const char* ToString(CameraMount mount);
+StatusOr<CameraMount> ParseCameraMount(std::string_view text);
 Pose3 CameraExtrinsic(CameraMount mount);
 
 }  // namespace oasis

@@ -28,6 +28,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -47,6 +48,9 @@ enum class LinkOrder {
   // Those of P_L ≥ `min_probability` are modelled, the others are faint.
   kSaliency,
 };
+// "gain" / "saliency" (config keys, flags), and back: InvalidArgument naming the text.
+const char* ToString(LinkOrder order);
+StatusOr<LinkOrder> ParseLinkOrder(std::string_view text);
 
 struct ProposedLink {
   int target_index = 0;       // block index in the snapshot

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -25,7 +26,9 @@ enum class UtilityCriterion {
   kDeterminant,  // D-optimality: U = det(Σ)^(1/6)   (default)
   kTrace,        // A-optimality: U = trace(Σ)/6
 };
+// "det" / "trace" (config keys, flags), and back: InvalidArgument naming the text.
 const char* ToString(UtilityCriterion criterion);
+StatusOr<UtilityCriterion> ParseUtilityCriterion(std::string_view text);
 
 // U of a 6×6 covariance; NaN when Σ is not positive definite.
 double Utility(const Matrix6d& covariance, UtilityCriterion criterion);

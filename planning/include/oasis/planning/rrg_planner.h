@@ -112,6 +112,9 @@ enum class PlannerStatus {
   kStopped,         // the external stop flag was raised: the best plan so far
 };
 const char* ToString(PlannerStatus status);
+// "reduced" / "reference" (config keys, flags), and back: InvalidArgument naming the text.
+const char* ToString(RrgPlannerOptions::Evaluator evaluator);
+StatusOr<RrgPlannerOptions::Evaluator> ParseEvaluator(std::string_view text);
 
 struct PlanResult {
   PlannerStatus status = PlannerStatus::kIterationsDone;

@@ -48,6 +48,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -67,7 +68,9 @@ enum class PriorMean {
   // m = the mean of the training targets (constant_prior_mean when there are none).
   kTrainingMean,
 };
+// "constant" / "training_mean" (config keys, flags), and back: InvalidArgument naming the text.
 const char* ToString(PriorMean prior_mean);
+StatusOr<PriorMean> ParsePriorMean(std::string_view text);
 
 // The multi-dimensional form of the Melkumyan–Ramos covariance on the scaled survey coordinates
 // u = W^½ s (see SurveyMetric).
@@ -85,7 +88,9 @@ enum class KernelForm {
   // dimension. Support: the box |u_a − u'_a| < l. Equal to kIsotropic along each survey axis.
   kProduct,
 };
+// "isotropic" / "product", and back.
 const char* ToString(KernelForm kernel_form);
+StatusOr<KernelForm> ParseKernelForm(std::string_view text);
 
 // How the survey's tracklines lie in the world (docs/conventions.md: world z is up).
 enum class SurveyPlane {
@@ -101,7 +106,9 @@ enum class SurveyPlane {
   // cross-track (along the hull), z = (sin ψ, −cos ψ, 0) normal to the hull.
   kVerticalLanes,
 };
+// "horizontal" / "vertical" / "vertical_lanes", and back.
 const char* ToString(SurveyPlane survey_plane);
+StatusOr<SurveyPlane> ParseSurveyPlane(std::string_view text);
 
 struct SaliencyGpOptions {
   // Kernel support l: covariances vanish at d ≥ l. Dimensionless, measured in the W-scaled

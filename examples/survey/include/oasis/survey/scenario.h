@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "oasis/core/status.h"
+#include "oasis/planning/sensor_model.h"
+#include "oasis/plugins/active_slam_settings.h"
 
 namespace oasis::survey {
 
@@ -41,6 +43,14 @@ struct SaliencyPatch {
   double u_min = 0.0, v_min = 0.0, u_max = 0.0, v_max = 0.0;  // metres, min < max
   double saliency = 0.0;
 };
+
+// ActiveSlamSettings' defaults, with the scenarios' deterministic budget: 200 iterations (and the
+// 1000 ms cap), the GP refitted on every 5th snapshot.
+ActiveSlamSettings DefaultScenarioPlanner();
+
+// The planner keys the simulator sets from the scenario's own fields, which a scenario file
+// therefore does not give.
+const std::vector<std::string>& ScenarioDerivedPlannerKeys();
 
 struct Scenario {
   std::string name = "custom";
@@ -87,35 +97,29 @@ struct Scenario {
   // --- Sensor noise (1σ) ---
   // Odometry per Δd of travel: x, y, z (m), roll, pitch, yaw (rad), in the vehicle frame; a step
   // of s metres gets s/Δd times the variance.
-  std::array<double, 6> odometry_sigma = {0.005, 0.005, 0.005, 0.001, 0.001, 0.002};
-  double depth_sigma = 0.01;      // metres, > 0
-  double attitude_sigma = 0.002;  // roll and pitch, radians, > 0
-  std::array<double, 3> registration_sigma = {0.01, 0.01, 0.005};  // azimuth, elevation, rotation (rad), > 0
+  // The vehicle's true noise; the planner is given the same (ActiveSlamSettings::sensors). Depth
+  // and attitude σ > 0 here: the simulated vehicle has both sensors.
+  SensorModel sensors = {{0.005, 0.005, 0.005, 0.001, 0.001, 0.002}, {0.01, 0.01, 0.005}, 0.01, 0.002};
 
   // --- Mission ---
-  double threshold = 1e-2;      // U_upper, m-rad (D-optimality), > 0
+  double uncertainty_threshold = 1e-2;  // U_upper, m-rad (D-optimality), > 0
   double plan_every = 5.0;      // metres of exploration between planning events (also at every trackline end), > 0
   double lookahead = 4.0;       // metres of the nominal policy given to the planner, > 0
   int det_every = 2;            // DET: retrace every det_every-th trackline, ≥ 1
   double pdn_trigger = 1.0;     // PDN revisits when U exceeds pdn_trigger · U_upper, > 0
 
   // --- Planner (METHOD §5–6) ---
-  double alpha = 0.9;              // [0, 1]
-  double d_upper = 40.0;           // metres, > 0
-  int beta = 20;                   // ≥ 1
-  double max_edge = 2.0;           // metres, > 0
-  double near_radius = 3.0;        // metres, ≥ max_edge
-  double min_link_probability = 0.1;  // [0, 1]
-  int iterations = 200;            // RRG iterations per event, ≥ 1 (the deterministic budget)
-  double budget_ms = 1000.0;       // time cap per event, ms, ≥ 0 (0: none)
-  int gp_refit_every = 5;          // refit the GP's hyperparameters every N snapshots, ≥ 1
+  // The proposed strategy's planner settings. The simulator sets those it takes from the scenario
+  // itself (ScenarioDerivedPlannerKeys: U_upper, Δd, n_plink, the survey metric, the footprint,
+  // the speed, the sensor noise, the camera, the region, the horizon and the seed) and reads the
+  // rest from here. Defaults: ActiveSlamSettings', with iterations 200 (the deterministic budget,
+  // ≥ 1) and fit_gp_every 5.
+  ActiveSlamSettings active_slam = DefaultScenarioPlanner();
   // Metres of exploration after a candidate whose mean U the objective scores, along the
   // nominal policy with the registrations it expects (docs/objective.md;
   // RrgPlannerOptions::horizon_length), ≥ 0; 0: U at the end of the look-ahead, the paper's
   // objective. Absent (the default): one trackline, HorizonLength().
   std::optional<double> horizon;
-  // 1: each event samples the previous event's best revisit first (PlanningProblem::first_samples).
-  int warm_start = 0;              // 0 or 1
   // 1: the planner takes every registration probability from the scenario's true registration
   // model at the true saliencies, instead of learning it (PlanningProblem::link_oracle): a study
   // of how much better predictions could buy. 0 or 1.
