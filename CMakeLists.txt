@@ -50,7 +50,8 @@ if(OASIS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Package: find_package(oasis CONFIG) gives oasis::base, oasis::factors, oasis::core, ...
+# Package: find_package(oasis CONFIG) gives oasis::base, oasis::snapshot, oasis::factors,
+# oasis::core (the Ceres backend), oasis::planning and oasis::plugins (no Ceres needed).
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/oasisConfig.cmake.in
   ${PROJECT_BINARY_DIR}/oasisConfig.cmake
@@ -58,5 +59,6 @@ configure_package_config_file(cmake/oasisConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/oasisConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/oasisConfig.cmake ${PROJECT_BINARY_DIR}/oasisConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/FindCHOLMOD.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/oasis)
 install(EXPORT oasisTargets NAMESPACE oasis:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/oasis)

@@ -1,14 +1,23 @@
-# oasis::base — Status, Pose3 and SO(3) maths (Eigen only); oasis::core — the SLAM backend.
+# oasis::base — Status, Pose3 and SO(3) maths (Eigen only).
 file(GLOB OASIS_BASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/base/*.cc)
 oasis_add_library(NAME base INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include
   SOURCES ${OASIS_BASE_SOURCES}
   PUBLIC_DEPS Eigen3::Eigen)
 
+# oasis::snapshot — the linearized information snapshot, its builder for any SLAM system, and
+# covariance recovery by sparse Cholesky (CHOLMOD). No Ceres: what a planner or plugin needs.
+file(GLOB OASIS_SNAPSHOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/snapshot/*.cc)
+oasis_add_library(NAME snapshot INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include
+  SOURCES ${OASIS_SNAPSHOT_SOURCES}
+  PUBLIC_DEPS oasis::base
+  PRIVATE_DEPS CHOLMOD::CHOLMOD)
+
+# oasis::core — the SLAM backend on Ceres: the pose graph, its optimization, g2o and TUM files.
 file(GLOB OASIS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 if(OASIS_CORE_SOURCES)
   oasis_add_library(NAME core INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include
     SOURCES ${OASIS_CORE_SOURCES}
-    PUBLIC_DEPS oasis::base oasis::factors
+    PUBLIC_DEPS oasis::base oasis::snapshot oasis::factors
     PRIVATE_DEPS Ceres::ceres CHOLMOD::CHOLMOD glog::glog)
 endif()
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -24,7 +24,7 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/dense_kernels.cc
 if(OASIS_PLANNING_SOURCES)
   oasis_add_library(NAME planning INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include
     SOURCES ${OASIS_PLANNING_SOURCES}
-    PUBLIC_DEPS oasis::core
+    PUBLIC_DEPS oasis::snapshot oasis::factors
     PRIVATE_DEPS CHOLMOD::CHOLMOD)
 endif()
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -4,7 +4,7 @@ file(GLOB OASIS_PLUGINS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 if(OASIS_PLUGINS_SOURCES)
   oasis_add_library(NAME plugins INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include
     SOURCES ${OASIS_PLUGINS_SOURCES}
-    PUBLIC_DEPS oasis::core ${CMAKE_DL_LIBS}
+    PUBLIC_DEPS oasis::snapshot ${CMAKE_DL_LIBS}
     PRIVATE_DEPS glog::glog)
   if(TARGET oasis::planning)
     target_link_libraries(oasis_plugins PUBLIC oasis::planning)

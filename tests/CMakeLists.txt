@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB OASIS_TESTING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testing/*.cc)
 add_library(oasis_testing STATIC ${OASIS_TESTING_SOURCES})
 target_include_directories(oasis_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(oasis_testing PUBLIC oasis::core oasis::planning oasis::plugins GTest::gtest)
+target_link_libraries(oasis_testing PUBLIC oasis::core oasis::planning oasis::plugins Ceres::ceres GTest::gtest)
 target_compile_definitions(oasis_testing PUBLIC
   OASIS_SHARED_DATA_DIR="${OASIS_SHARED_DATA_DIR}"
   OASIS_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -39,6 +39,7 @@
 #include "oasis/core/atomic_file.h"
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/core/g2o_pose_graph.h"
+#include "oasis/core/number_text.h"
 #include "oasis/examples/json_writer.h"
 #include "oasis/examples/lawnmower_graph.h"
 #include "oasis/factors/attitude_factor.h"
@@ -460,10 +461,8 @@ std::vector<int> ParseSizes(const std::string& list) {
   std::vector<int> sizes;
   std::stringstream stream(list);
   for (std::string item; std::getline(stream, item, ',');) {
-    char* end = nullptr;
-    const long value = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0' || value < 2 * kPosesPerTrackline ||
-        value % (2 * kPosesPerTrackline) != 0) {
+    const int value = ParseInteger(item).value_or(0);
+    if (value < 2 * kPosesPerTrackline || value % (2 * kPosesPerTrackline) != 0) {
       std::fprintf(stderr, "--poses: '%s' is not a multiple of %d keyframes\n", item.c_str(),
                    2 * kPosesPerTrackline);
       return {};

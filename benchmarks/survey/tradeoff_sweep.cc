@@ -68,17 +68,15 @@ std::string SweepIdentity(const SweepHeader& h) {
 }
 
 bool ParseDouble(const std::string& text, double* value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
+  const std::optional<double> number = ParseNumber(text);
+  if (number.has_value()) *value = *number;
+  return number.has_value();
 }
 
 bool ParseInt(const std::string& text, long* value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  *value = std::strtol(text.c_str(), &end, 10);
-  return end == text.c_str() + text.size();
+  const std::optional<std::int64_t> number = ParseInteger64(text);
+  if (number.has_value()) *value = static_cast<long>(*number);
+  return number.has_value();
 }
 
 std::vector<std::string> SplitFields(const std::string& line) {

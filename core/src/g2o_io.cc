@@ -1,7 +1,6 @@
 #include "oasis/core/g2o_io.h"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -9,7 +8,6 @@
 #include <istream>
 #include <ostream>
 #include <sstream>
-#include <system_error>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -49,32 +47,19 @@ void Tokenize(std::string_view line, std::vector<std::string_view>* fields) {
   }
 }
 
-// std::from_chars refuses a leading '+'; accept one before a digit or a point.
-std::string_view StripPlus(std::string_view token) {
-  if (token.size() > 1 && token[0] == '+' && token[1] != '+' && token[1] != '-') {
-    token.remove_prefix(1);
-  }
-  return token;
-}
-
 // Parses the whole token; returns nullptr on success or what is wrong with it.
-template <typename T>
-const char* ParseWhole(std::string_view token, T* value, const char* not_parsed) {
-  token = StripPlus(token);
-  const char* end = token.data() + token.size();
-  const auto [ptr, ec] = std::from_chars(token.data(), end, *value);
-  if (ec == std::errc::result_out_of_range) return "is out of range";
-  if (ec != std::errc() || ptr != end) return not_parsed;
-  return nullptr;
-}
-
 const char* ParseNumber(std::string_view token, double* value) {
-  if (const char* problem = ParseWhole(token, value, "is not a number")) return problem;
+  const std::optional<double> number = oasis::ParseNumber(token);
+  if (!number.has_value()) return "is not a number in the range of double";
+  *value = *number;
   return std::isfinite(*value) ? nullptr : "is not finite";
 }
 
 const char* ParseWholeId(std::string_view token, NodeId* id) {
-  return ParseWhole(token, id, "is not an integer id");
+  const std::optional<std::int64_t> number = ParseInteger64(token);
+  if (!number.has_value()) return "is not an integer id";
+  *id = *number;
+  return nullptr;
 }
 
 // For messages: 6 significant digits.
@@ -270,7 +255,7 @@ class G2oReader {
   Status ParseFix(Record& record) {
     if (record.size() == 0) return record.Error("expected at least one vertex id");
     for (std::size_t i = 0; i < record.size(); ++i) {
-      NodeId id;
+      NodeId id = 0;
       OASIS_RETURN_IF_ERROR(record.ParseId(i, "id", &id));
       if (fixed_seen_.insert(id).second) {
         graph_.fixed.push_back(id);

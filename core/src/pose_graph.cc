@@ -11,8 +11,8 @@
 
 #include "oasis/core/snapshot_builder.h"
 #include "oasis/factors/factor_information.h"
-#include "oasis/factors/pose3_manifold.h"
-#include "oasis/factors/pose_factor_cost_function.h"
+#include "oasis/core/pose3_manifold.h"
+#include "oasis/core/pose_factor_cost_function.h"
 #include "oasis/factors/pose_prior_factor.h"
 #include "oasis/factors/relative_pose_factor.h"
 

@@ -1,7 +1,6 @@
 #include "oasis/core/tum_io.h"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <ostream>
@@ -63,10 +62,9 @@ StatusOr<std::vector<std::pair<double, Pose3>>> ReadTumTrajectoryFile(const std:
     std::istringstream all(line);
     int count = 0;
     for (std::string token; all >> token; ++count) {
-      double value = 0.0;
-      const auto parsed = std::from_chars(token.data(), token.data() + token.size(), value);
-      if (count >= 8 || parsed.ec != std::errc() || parsed.ptr != token.data() + token.size() ||
-          !std::isfinite(value)) {
+      const std::optional<double> parsed = ParseNumber(token);
+      const double value = parsed.value_or(std::nan(""));
+      if (count >= 8 || !std::isfinite(value)) {
         return InvalidArgumentError(path + ": line " + std::to_string(number) +
                                     ": expected 8 finite numbers (time x y z qx qy qz qw), got '" +
                                     line + "'");

@@ -96,7 +96,7 @@ StatusOr<Settings> SettingsFromFlags() {
   if (FLAGS_graph.empty()) return FlagError("graph", "is required (a g2o file)");
   if (FLAGS_saliency.empty()) return FlagError("saliency", "is required (a node_id,saliency CSV)");
   if (FLAGS_lookahead.empty()) return FlagError("lookahead", "is required (an x,y,z CSV)");
-  PluginConfig config = plan::SettingsFlagsGiven();
+  OASIS_ASSIGN_OR_RETURN(PluginConfig config, plan::SettingsFlagsGiven());
   for (const auto& [key, default_value] : ProgramDefaults()) {
     if (!ActiveSlamSettings::GivenKey(config, key)) OASIS_RETURN_IF_ERROR(config.Set(key, default_value));
   }
@@ -288,6 +288,8 @@ int main(int argc, char** argv) {
       "--lookahead=L.csv [--current=ID] [--budget_ms=N] [--iterations=K] [--seed=K] "
       "[--json=OUT]");
   gflags::ParseCommandLineFlags(&argc, &argv, true);
+  // Warnings (a deprecated flag, a GP fit that failed) are for the user, on stderr.
+  if (gflags::GetCommandLineFlagInfoOrDie("stderrthreshold").is_default) FLAGS_stderrthreshold = 1;
   google::InitGoogleLogging(argv[0]);
   return oasis::Run();
 }

@@ -1,12 +1,13 @@
 #include "plan_inputs.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <istream>
 #include <sstream>
 #include <unordered_map>
+
+#include "oasis/core/number_text.h"
 
 namespace oasis::plan {
 namespace {
@@ -68,23 +69,7 @@ std::string LinePrefix(int line) { return "line " + std::to_string(line) + ": ";
 
 }  // namespace
 
-std::optional<double> ParseNumber(std::string_view text) {
-  if (text.empty() || text.front() == ' ' || text.front() == '\t') return std::nullopt;
-  const std::string copy(text);
-  char* end = nullptr;
-  const double value = std::strtod(copy.c_str(), &end);
-  if (end != copy.c_str() + copy.size()) return std::nullopt;
-  return value;
-}
-
-std::optional<NodeId> ParseNodeId(std::string_view text) {
-  NodeId value = 0;
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  const auto [at, error] = std::from_chars(begin, end, value);
-  if (error != std::errc() || at != end || text.empty()) return std::nullopt;
-  return value;
-}
+std::optional<NodeId> ParseNodeId(std::string_view text) { return ParseInteger64(text); }
 
 StatusOr<std::vector<SaliencyValue>> ParseSaliencyCsv(
     std::istream& in, const std::unordered_set<NodeId>& known_nodes) {
@@ -208,29 +193,6 @@ StatusOr<std::vector<Pose3>> LookaheadPoses(const std::vector<LookaheadPoint>& p
     previous = &poses.back();
   }
   return poses;
-}
-
-StatusOr<std::vector<double>> ParseNumberList(const std::string& text,
-                                              const std::vector<std::string>& names,
-                                              const std::string& flag) {
-  const std::vector<std::string_view> fields = SplitFields(text);
-  std::ostringstream expected;
-  for (size_t k = 0; k < names.size(); ++k) expected << (k ? "," : "") << names[k];
-  if (fields.size() != names.size()) {
-    return InvalidArgumentError("--" + flag + ": expected " + std::to_string(names.size()) +
-                                " comma-separated numbers (" + expected.str() + "), got '" + text +
-                                "'");
-  }
-  std::vector<double> values;
-  for (size_t k = 0; k < fields.size(); ++k) {
-    const std::optional<double> value = ParseNumber(fields[k]);
-    if (!value.has_value() || !std::isfinite(*value)) {
-      return InvalidArgumentError("--" + flag + ": " + names[k] + " '" + std::string(fields[k]) +
-                                  "' is not a finite number");
-    }
-    values.push_back(*value);
-  }
-  return values;
 }
 
 }  // namespace oasis::plan

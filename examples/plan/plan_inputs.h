@@ -60,16 +60,7 @@ StatusOr<std::vector<LookaheadPoint>> ReadLookaheadFile(const std::string& path)
 StatusOr<std::vector<Pose3>> LookaheadPoses(const std::vector<LookaheadPoint>& points,
                                             const Pose3& start);
 
-// A whole field as a number (strtod syntax; NaN and infinities are returned, not refused), or
-// nullopt when it is not one.
-std::optional<double> ParseNumber(std::string_view text);
 // A whole field as a decimal int64, or nullopt.
 std::optional<NodeId> ParseNodeId(std::string_view text);
-
-// "a,b,c" with exactly names.size() finite numbers, e.g. for --odometry_sigma. InvalidArgument
-// "--<flag>: ..." naming the flag, and the field when one is not a number.
-StatusOr<std::vector<double>> ParseNumberList(const std::string& text,
-                                              const std::vector<std::string>& names,
-                                              const std::string& flag);
 
 }  // namespace oasis::plan

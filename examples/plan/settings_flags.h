@@ -16,8 +16,8 @@ namespace oasis::plan {
 // (ActiveSlamSettings::RenamedKeys). Call once, before gflags::ParseCommandLineFlags.
 void RegisterSettingsFlags(const std::map<std::string, std::string>& program_defaults = {});
 
-// The flags given on the command line (those not at their registered default), as config text,
-// minus `exclude`'s keys (flags the program reads itself).
-PluginConfig SettingsFlagsGiven(const std::map<std::string, std::string>& exclude = {});
+// The flags given on the command line (those not at their registered default), as config
+// values. InvalidArgument naming the flag for a value a config cannot hold (a line break).
+StatusOr<PluginConfig> SettingsFlagsGiven();
 
 }  // namespace oasis::plan

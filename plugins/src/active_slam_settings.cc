@@ -1,7 +1,7 @@
 #include "oasis/plugins/active_slam_settings.h"
 
 #include <cmath>
-#include <sstream>
+#include <type_traits>
 #include <utility>
 
 #include <glog/logging.h>
@@ -17,7 +17,13 @@ constexpr std::pair<const char*, const char*> kRenamedKeys[] = {
     {"beta", "max_candidates_per_vertex"},    {"max_edge", "max_edge_length"},
     {"spacing", "pose_spacing"},              {"links", "max_links_per_pose"},
     {"horizon", "horizon_length"},            {"speed", "vehicle_speed"},
+    // oasis_plan's flags of earlier releases.
+    {"gp_length_scale", "length_scale"},      {"gp_signal_variance", "signal_variance"},
+    {"gp_noise_variance", "noise_variance"},  {"gp_kernel", "kernel_form"},
 };
+
+// The longest time budget: beyond it the steady clock's nanoseconds could overflow.
+constexpr double kMaxBudgetMs = 1e9;
 
 // Every key of the settings, once: `visit(name, doc, field)` for each. Each visitor below
 // (reading a config, writing one, listing the keys) overloads its call for the fields' types.
@@ -70,7 +76,8 @@ void VisitKeys(Settings& s, Visitor& visit) {
         p.horizon_length);
   visit("seed", "seed of the planner's sampler", p.seed);
 
-  visit("budget_ms", "time budget of a planning event, milliseconds; 0: none", s.budget_ms);
+  visit("budget_ms", "time budget of a planning event, milliseconds, <= 1e9; 0: none",
+        s.budget_ms);
   visit("iterations", "iteration budget of a planning event; 0: none", s.iterations);
 
   auto& gp = s.gp;
@@ -97,6 +104,13 @@ void VisitKeys(Settings& s, Visitor& visit) {
         gp.prior_mean, &ParsePriorMean);
   visit("constant_prior_mean", "m: the GP's constant prior mean, [0, 1]",
         gp.constant_prior_mean);
+  visit("survey_origin",
+        "x,y,z: the survey frame's origin in the world, metres (keeps coordinates such as UTM "
+        "small)",
+        gp.survey_origin);
+  visit("batch_sharing_min_nonzeros",
+        "GP batch predictions share substitutions from this many factor non-zeros (speed only)",
+        gp.batch_sharing_min_nonzeros);
   visit("fit_gp", "fit the GP's hyperparameters to the keyframes", s.fit_gp);
   visit("fit_gp_every", "refit the hyperparameters on every N-th snapshot, >= 1",
         s.fit_gp_every);
@@ -140,7 +154,13 @@ class Writer {
   void operator()(const char* key, const char*, std::uint32_t value) {
     Set(key, std::to_string(value));
   }
+  void operator()(const char* key, const char*, std::int64_t value) {
+    Set(key, std::to_string(value));
+  }
   void operator()(const char* key, const char*, bool value) { Set(key, value ? "true" : "false"); }
+  void operator()(const char* key, const char*, const Eigen::Vector3d& value) {
+    Set(key, NumberList(value.data(), 3));
+  }
   template <typename Enum, typename Parse>
   void operator()(const char* key, const char*, Enum value, Parse) {
     Set(key, ToString(value));
@@ -173,13 +193,20 @@ class Reader {
     Read(key, [&](const std::string& name) { return Assign(config_.GetInt(name), &value); });
   }
   void operator()(const char* key, const char*, std::uint32_t& value) {
-    Read(key, [&](const std::string& name) -> Status {
-      OASIS_ASSIGN_OR_RETURN(const int number, config_.GetInt(name));
-      if (number < 0) {
-        return InvalidArgumentError("config key '" + name + "' must be >= 0, got " +
-                                    std::to_string(number));
-      }
-      value = static_cast<std::uint32_t>(number);
+    Read(key, [&](const std::string& name) {
+      return ReadInteger(name, &ParseUnsigned32, "an integer in [0, 4294967295]", &value);
+    });
+  }
+  void operator()(const char* key, const char*, std::int64_t& value) {
+    Read(key, [&](const std::string& name) {
+      return ReadInteger(name, &ParseInteger64, "a 64-bit integer", &value);
+    });
+  }
+  void operator()(const char* key, const char*, Eigen::Vector3d& value) {
+    Read(key, [&](const std::string& name) {
+      std::array<double, 3> values;
+      OASIS_RETURN_IF_ERROR(ReadList(name, &values));
+      value = Eigen::Vector3d(values[0], values[1], values[2]);
       return Status::Ok();
     });
   }
@@ -217,27 +244,34 @@ class Reader {
     return Status::Ok();
   }
 
-  // "a,b,c" → N finite numbers, or InvalidArgument naming the key.
+  template <typename T>
+  Status ReadInteger(const std::string& name, std::optional<T> (*parse)(std::string_view),
+                     const char* expected, T* value) const {
+    OASIS_ASSIGN_OR_RETURN(const std::string text, config_.GetString(name));
+    const std::optional<T> number = parse(text);
+    if (!number.has_value()) {
+      return InvalidArgumentError("config key '" + name + "': '" + text + "' is not " + expected);
+    }
+    *value = *number;
+    return Status::Ok();
+  }
+
+  // "a, b, c" → N finite numbers, or InvalidArgument naming the key.
   template <std::size_t N>
   Status ReadList(const std::string& name, std::array<double, N>* values) const {
     OASIS_ASSIGN_OR_RETURN(const std::string text, config_.GetString(name));
-    std::stringstream stream(text);
-    std::size_t count = 0;
-    for (std::string item; std::getline(stream, item, ',');) {
-      const std::size_t first = item.find_first_not_of(" \t");
-      const std::size_t last = item.find_last_not_of(" \t");
-      item = first == std::string::npos ? "" : item.substr(first, last - first + 1);
-      const std::optional<double> number = ParseNumber(item);
-      if (!number.has_value() || !std::isfinite(*number)) {
-        return InvalidArgumentError("config key '" + name + "': '" + item +
-                                    "' is not a finite number");
-      }
-      if (count < N) (*values)[count] = *number;
-      ++count;
-    }
-    if (count != N) {
+    const std::vector<std::string_view> items = SplitList(text);
+    if (items.size() != N) {
       return InvalidArgumentError("config key '" + name + "': expected " + std::to_string(N) +
                                   " comma-separated numbers, got '" + text + "'");
+    }
+    for (std::size_t k = 0; k < N; ++k) {
+      const std::optional<double> number = ParseNumber(items[k]);
+      if (!number.has_value() || !std::isfinite(*number)) {
+        return InvalidArgumentError("config key '" + name + "': '" + std::string(items[k]) +
+                                    "' is not a finite number");
+      }
+      (*values)[k] = *number;
     }
     return Status::Ok();
   }
@@ -275,7 +309,7 @@ class Lister {
     Writer writer(&config);
     writer(key, doc, value, parse...);
     const std::string text = config.Has(key) ? *config.GetString(key) : std::string();
-    keys.push_back({key, doc, text});
+    keys.push_back({key, doc, text, std::is_same_v<T, bool>});
   }
 };
 
@@ -288,8 +322,8 @@ Status KeyError(const std::string& key, const std::string& requirement, double v
 
 Status ActiveSlamSettings::Validate() const {
   OASIS_RETURN_IF_ERROR(planner.Validate());
-  if (!(budget_ms >= 0.0 && std::isfinite(budget_ms))) {
-    return KeyError("budget_ms", "finite and >= 0", budget_ms);
+  if (!(budget_ms >= 0.0 && budget_ms <= kMaxBudgetMs)) {
+    return KeyError("budget_ms", "in [0, 1e9] (milliseconds)", budget_ms);
   }
   if (iterations < 0) return KeyError("iterations", ">= 0", iterations);
   if (budget_ms == 0.0 && iterations == 0) {

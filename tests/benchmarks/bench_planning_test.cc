@@ -85,7 +85,7 @@ TEST(BenchPlanningEventTest, PrintsEveryPlanningEvent) {
   const std::string scenario = testing::WriteScratchFile(
       "bench_planning_test_", "tiny.scenario",
       "base = basin-band\nname = tiny\nlength_u = 4\nlength_v = 1.2\niterations = 3\n"
-      "threshold = 2e-5\n");
+      "uncertainty_threshold = 2e-5\n");
   const std::string json = testing::ScratchFile("bench_planning_test_", "planning_event.json");
   const ProgramRun run = testing::RunProgram(
       "bench_planning_event", "--scenario_file=" + scenario + " --budget_ms=0 --json=" + json);

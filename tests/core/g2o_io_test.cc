@@ -167,7 +167,7 @@ TEST(G2oIoTest, RefusesBadInputNamingTheLine) {
        {"line 1: VERTEX_SE3:QUAT 0: field y: '-inf' is not finite"}},
       {"out of range",
        "VERTEX_SE3:QUAT 0 1e999 0 0 0 0 0 1\n",
-       {"line 1: VERTEX_SE3:QUAT 0: field x: '1e999' is out of range"}},
+       {"line 1: VERTEX_SE3:QUAT 0: field x: '1e999' is not a number in the range of double"}},
       {"non-integer vertex id",
        "VERTEX_SE3:QUAT 1.5 0 0 0 0 0 0 1\n",
        {"line 1: VERTEX_SE3:QUAT: field id: '1.5' is not an integer id"}},

@@ -241,6 +241,15 @@ TEST_F(OasisPlanTest, RefusesAnEmptyOrMalformedLookahead) {
   }
 }
 
+// Bool settings are gflags bools (--nofit_gp), and a seed takes the whole unsigned range.
+TEST_F(OasisPlanTest, TakesBoolFlagsAndLargeSeeds) {
+  const std::string json_path = ScratchFile("bool_flags.json");
+  const ProgramRun run = RunPlan(Arguments(json_path) + " --nofit_gp --seed=4000000000");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.output.find("(fitted)"), std::string::npos) << run.output;
+  EXPECT_TRUE(FileExists(json_path));
+}
+
 TEST_F(OasisPlanTest, RefusesAZeroBudget) {
   const std::string json_path = ScratchFile("zero_budget.json");
   const std::string inputs =
@@ -255,7 +264,7 @@ TEST_F(OasisPlanTest, RefusesAZeroBudget) {
   }
   const ProgramRun negative = RunPlan(inputs + " --budget_ms=-5 --json=" + json_path);
   EXPECT_EQ(negative.exit_code, 1) << negative.output;
-  EXPECT_NE(negative.output.find("budget_ms must be finite and >= 0, got -5"), std::string::npos)
+  EXPECT_NE(negative.output.find("budget_ms must be in [0, 1e9] (milliseconds), got -5"), std::string::npos)
       << negative.output;
 }
 
@@ -283,6 +292,8 @@ TEST_F(OasisPlanTest, RefusesInvalidOptionsNamingThem) {
       {"--threshold=-1", "uncertainty_threshold must be positive, got -1"},
       {"--beta=3 --max_candidates_per_vertex=3",
        "config keys 'beta' and 'max_candidates_per_vertex' name the same setting"},
+      {"--budget_ms=1e13", "budget_ms must be in [0, 1e9] (milliseconds), got 1e+13"},
+      {"--seed=-1", "'seed': '-1' is not an integer in [0, 4294967295]"},
   };
   for (const Case& bad : cases) {
     const ProgramRun run = RunPlan(Arguments(json_path) + " " + bad.flags);

@@ -52,7 +52,7 @@ TEST(OasisSurveyTest, CompareWritesEveryStrategysMedians) {
   const std::string file = WriteScenario(
       "tiny.scenario",
       "base = basin-band\nname = tiny\nlength_u = 4\nlength_v = 1.2\niterations = 3\nbudget_ms = 0\n"
-      "threshold = 2e-5\n");
+      "uncertainty_threshold = 2e-5\n");
   const std::string out = testing::ScratchFile("oasis_survey_test_", "compare");
   std::filesystem::remove_all(out);
   const ProgramRun run = testing::RunProgram(
@@ -90,7 +90,7 @@ TEST(OasisSurveyTest, CompareWithRenderedImageryWritesTheTextureAndImageCosts) {
   const std::string file = WriteScenario(
       "tiny-rendered.scenario",
       "base = basin-band\nname = tiny\nlength_u = 4\nlength_v = 1.2\niterations = 3\nbudget_ms = 0\n"
-      "threshold = 2e-5\n");
+      "uncertainty_threshold = 2e-5\n");
   const std::string out = testing::ScratchFile("oasis_survey_test_", "compare-rendered");
   std::filesystem::remove_all(out);
   const ProgramRun run = testing::RunProgram(

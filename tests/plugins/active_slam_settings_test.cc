@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <set>
 
 #include "testing/survey_fixture.h"
@@ -30,7 +31,7 @@ ActiveSlamSettings EveryKeyChanged() {
   p.prune_dominated = false;
   p.prune_by_cost_bound = false;
   p.horizon_length = 12.5;
-  p.seed = 42;
+  p.seed = 4000000000u;  // beyond int
   s.budget_ms = 250.0;
   s.iterations = 30;
   s.gp.keyframe_spacing = 0.4;
@@ -44,6 +45,8 @@ ActiveSlamSettings EveryKeyChanged() {
   s.gp.kernel_form = KernelForm::kIsotropic;
   s.gp.prior_mean = PriorMean::kTrainingMean;
   s.gp.constant_prior_mean = 0.25;
+  s.gp.survey_origin = Eigen::Vector3d(512000.5, 4.2e6, -3.0);
+  s.gp.batch_sharing_min_nonzeros = std::int64_t{1} << 40;
   s.fit_gp = false;
   s.fit_gp_every = 5;
   s.calibrate_saliency = false;
@@ -97,6 +100,83 @@ TEST(ActiveSlamSettingsTest, EveryKeyIsWrittenAndReadBackExactly) {
     const bool same = defaults.Has(key) && *defaults.GetString(key) == text;
     EXPECT_FALSE(same) << "key '" << key << "' did not change: EveryKeyChanged misses its field";
   }
+}
+
+// The keys as a user writes them, each checked against the field it must set: a key read into
+// the wrong field fails here, whatever the key table says.
+TEST(ActiveSlamSettingsTest, HandWrittenKeysSetTheirOwnFields) {
+  const StatusOr<ActiveSlamSettings> read = FromText(
+      "alpha = 0.7\nuncertainty_threshold = 3e-5\nmax_revisit_distance = 25\n"
+      "max_candidates_per_vertex = 7\nmax_edge_length = 1.25\nnear_radius = 2.5\n"
+      "pose_spacing = 0.4\nmax_links_per_pose = 3\nmin_link_probability = 0.05\n"
+      "link_order = saliency\nutility = trace\nevaluator = reference\n"
+      "expected_uncertainty_samples = 16\nages_along_path = false\nprune_dominated = false\n"
+      "prune_by_cost_bound = false\nhorizon_length = 12.5\nseed = 4000000000\n"
+      "budget_ms = 250\niterations = 30\nkeyframe_spacing = 0.4\ntrackline_spacing = 0.9\n"
+      "survey_heading = 0.30000000000000004\nsurvey_plane = vertical_lanes\nlength_scale = 6\n"
+      "cross_track_length_ratio = 0.5\nsignal_variance = 0.4\nnoise_variance = 0.02\n"
+      "kernel_form = isotropic\nprior_mean = training_mean\nconstant_prior_mean = 0.25\n"
+      "survey_origin = 512000.5, 4.2e6, -3\nbatch_sharing_min_nonzeros = 1099511627776\n"
+      "fit_gp = false\nfit_gp_every = 5\ncalibrate_saliency = false\nwarm_start = true\n"
+      "footprint = 1.6\nmin_link_age = 12\nvehicle_speed = 0.25\n"
+      "odometry_sigma = 0.005,0.005,0.005,0.001,0.001,0.002\n"
+      "registration_sigma = 0.01,0.01,0.005\ndepth_sigma = 0\nattitude_sigma = 0\n"
+      "camera = forward\nregion = -2,-1.5,14,7\nregion_margin = 1\n");
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  const ActiveSlamSettings expected = EveryKeyChanged();
+  const RrgPlannerOptions& p = read->planner;
+  const RrgPlannerOptions& e = expected.planner;
+  EXPECT_EQ(p.alpha, e.alpha);
+  EXPECT_EQ(p.uncertainty_threshold, e.uncertainty_threshold);
+  EXPECT_EQ(p.max_revisit_distance, e.max_revisit_distance);
+  EXPECT_EQ(p.max_candidates_per_vertex, e.max_candidates_per_vertex);
+  EXPECT_EQ(p.max_edge_length, e.max_edge_length);
+  EXPECT_EQ(p.near_radius, e.near_radius);
+  EXPECT_EQ(p.pose_spacing, e.pose_spacing);
+  EXPECT_EQ(p.max_links_per_pose, e.max_links_per_pose);
+  EXPECT_EQ(p.min_link_probability, e.min_link_probability);
+  EXPECT_EQ(p.link_order, e.link_order);
+  EXPECT_EQ(p.utility, e.utility);
+  EXPECT_EQ(p.evaluator, e.evaluator);
+  EXPECT_EQ(p.expected_uncertainty_samples, e.expected_uncertainty_samples);
+  EXPECT_EQ(p.ages_along_path, e.ages_along_path);
+  EXPECT_EQ(p.prune_dominated, e.prune_dominated);
+  EXPECT_EQ(p.prune_by_cost_bound, e.prune_by_cost_bound);
+  EXPECT_EQ(p.horizon_length, e.horizon_length);
+  EXPECT_EQ(p.seed, e.seed);
+  EXPECT_EQ(read->budget_ms, expected.budget_ms);
+  EXPECT_EQ(read->iterations, expected.iterations);
+  const SaliencyGpOptions& g = read->gp;
+  const SaliencyGpOptions& f = expected.gp;
+  EXPECT_EQ(g.keyframe_spacing, f.keyframe_spacing);
+  EXPECT_EQ(g.trackline_spacing, f.trackline_spacing);
+  EXPECT_EQ(g.survey_heading, f.survey_heading);
+  EXPECT_EQ(g.survey_plane, f.survey_plane);
+  EXPECT_EQ(g.length_scale, f.length_scale);
+  EXPECT_EQ(g.cross_track_length_ratio, f.cross_track_length_ratio);
+  EXPECT_EQ(g.signal_variance, f.signal_variance);
+  EXPECT_EQ(g.noise_variance, f.noise_variance);
+  EXPECT_EQ(g.kernel_form, f.kernel_form);
+  EXPECT_EQ(g.prior_mean, f.prior_mean);
+  EXPECT_EQ(g.constant_prior_mean, f.constant_prior_mean);
+  EXPECT_EQ(g.survey_origin, f.survey_origin);
+  EXPECT_EQ(g.batch_sharing_min_nonzeros, f.batch_sharing_min_nonzeros);
+  EXPECT_EQ(read->fit_gp, expected.fit_gp);
+  EXPECT_EQ(read->fit_gp_every, expected.fit_gp_every);
+  EXPECT_EQ(read->calibrate_saliency, expected.calibrate_saliency);
+  EXPECT_EQ(read->warm_start, expected.warm_start);
+  EXPECT_EQ(read->footprint, expected.footprint);
+  EXPECT_EQ(read->min_link_age, expected.min_link_age);
+  EXPECT_EQ(read->vehicle_speed, expected.vehicle_speed);
+  EXPECT_EQ(read->sensors.odometry_sigma, expected.sensors.odometry_sigma);
+  EXPECT_EQ(read->sensors.registration_sigma, expected.sensors.registration_sigma);
+  EXPECT_EQ(read->sensors.depth_sigma, expected.sensors.depth_sigma);
+  EXPECT_EQ(read->sensors.attitude_sigma, expected.sensors.attitude_sigma);
+  EXPECT_EQ(read->camera, expected.camera);
+  EXPECT_EQ(read->region, expected.region);
+  EXPECT_EQ(read->region_margin, expected.region_margin);
+  // And the text names every key there is.
+  EXPECT_EQ(read->ToConfig().values().size(), ActiveSlamSettings::Keys().size());
 }
 
 TEST(ActiveSlamSettingsTest, KeysListEveryKeyOnceWithItsDefault) {
@@ -162,7 +242,11 @@ TEST(ActiveSlamSettingsTest, BadValuesNameTheKeyAndText) {
       {"alpha = 0.5x\n", "config key 'alpha': '0.5x'"},
       {"alpha = 1.5\n", "alpha"},
       {"max_candidates_per_vertex = 2.5\n", "'max_candidates_per_vertex': '2.5'"},
-      {"seed = -1\n", "'seed' must be >= 0, got -1"},
+      {"seed = -1\n", "config key 'seed': '-1' is not an integer in [0, 4294967295]"},
+      {"seed = 4294967296\n", "'4294967296'"},
+      {"budget_ms = 1e13\n", "budget_ms must be in [0, 1e9] (milliseconds), got 1e+13"},
+      {"region = 0,0,10,10,\n", "'region': expected 4 comma-separated numbers"},
+      {"survey_origin = 1,2\n", "'survey_origin'"},
       {"fit_gp = maybe\n", "'fit_gp': 'maybe'"},
       {"link_order = nearest\n", "config key 'link_order': link order must be gain or saliency"},
       {"survey_plane = diagonal\n", "'diagonal'"},

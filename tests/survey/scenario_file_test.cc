@@ -204,6 +204,38 @@ TEST(ScenarioFile, RefusesThePlannerSettingsTheScenarioDerives) {
   }
 }
 
+// A key of an earlier release for a setting the scenario gives is refused under its written name.
+TEST(ScenarioFile, AnEarlierKeyOfADerivedSettingIsNamedAsWritten) {
+  const StatusOr<Scenario> parsed = Parse("links = 3\n", "old.scenario");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.status().message().find("old.scenario: line 1: key 'links' (the planner's "
+                                           "'max_links_per_pose') is a planner setting"),
+            std::string::npos)
+      << parsed.status().message();
+}
+
+// A planner setting out of range names the line that gave it.
+TEST(ScenarioFile, APlannerSettingOutOfRangeNamesItsLine) {
+  const StatusOr<Scenario> parsed = Parse("name = x\nalpha = 1.5\n", "bad.scenario");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.status().message().find("bad.scenario: line 2: key 'alpha': "
+                                           "RrgPlannerOptions.alpha must be in [0, 1], got 1.5"),
+            std::string::npos)
+      << parsed.status().message();
+}
+
+// A planner setting the simulator derives, set in code, is refused rather than replaced.
+TEST(ScenarioFile, ValidateRefusesADerivedPlannerSettingSetInCode) {
+  Scenario s;
+  s.active_slam.footprint = 3.0;
+  const Status status = s.Validate();
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("planner key 'footprint' is taken from the scenario"),
+            std::string::npos)
+      << status.message();
+  EXPECT_TRUE(Scenario().Validate().ok());
+}
+
 TEST(ScenarioFile, EmptyFileIsTheDefaultScenario) {
   const StatusOr<Scenario> parsed = Parse("# nothing\n\n");
   ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
@@ -364,7 +396,7 @@ TEST(ScenarioFile, RefusesMalformedLines) {
       {"two numbers", "length_u = 1 2\n", 1, {"length_u", "'1 2'", "not a number"}},
       {"nan", "speed = nan\n", 1, {"speed", "'nan'", "finite"}},
       {"inf", "speed = -inf\n", 1, {"speed", "'-inf'", "finite"}},
-      {"overflow", "speed = 1e999\n", 1, {"speed", "'1e999'", "out of the range"}},
+      {"overflow", "speed = 1e999\n", 1, {"speed", "'1e999'", "not a number in the range of double"}},
       {"hex", "speed = 0x10\n", 1, {"speed", "'0x10'", "not a number"}},
       {"fractional int", "beta = 2.5\n", 1, {"beta", "'2.5'", "not an integer"}},
       {"int overflow", "iterations = 99999999999\n", 1, {"iterations", "'99999999999'", "range of int"}},

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <random>
 
-#include "oasis/factors/pose3_manifold.h"
-#include "oasis/factors/pose_factor_cost_function.h"
+#include "oasis/core/pose3_manifold.h"
+#include "oasis/core/pose_factor_cost_function.h"
 
 namespace oasis::testing {
 namespace {

@@ -118,7 +118,10 @@ std::unique_ptr<SurveyFixture> MakeSurveyFixture(const SurveyFixtureOptions& opt
   settings.region = std::array<double, 4>{0.0, 0.0, (per_line - 1) * options.keyframe_spacing,
                                           options.tracklines * options.trackline_spacing};
   auto problem = MakePlanningProblem(settings, std::move(inputs));
-  EXPECT_TRUE(problem.ok()) << problem.status().ToString();
+  if (!problem.ok()) {
+    ADD_FAILURE() << problem.status().ToString();
+    return fixture;
+  }
   fixture->problem = std::move(problem).value();
   return fixture;
 }

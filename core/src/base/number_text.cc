@@ -52,5 +52,27 @@ std::optional<T> ParseWhole(std::string_view text) {
 
 std::optional<double> ParseNumber(std::string_view text) { return ParseWhole<double>(text); }
 std::optional<int> ParseInteger(std::string_view text) { return ParseWhole<int>(text); }
+std::optional<std::int64_t> ParseInteger64(std::string_view text) {
+  return ParseWhole<std::int64_t>(text);
+}
+std::optional<std::uint32_t> ParseUnsigned32(std::string_view text) {
+  return ParseWhole<std::uint32_t>(text);  // from_chars refuses a '-' for unsigned types
+}
+
+std::vector<std::string_view> SplitList(std::string_view text) {
+  const auto trim = [](std::string_view item) {
+    const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+    while (!item.empty() && blank(item.front())) item.remove_prefix(1);
+    while (!item.empty() && blank(item.back())) item.remove_suffix(1);
+    return item;
+  };
+  std::vector<std::string_view> items;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(',', start);
+    items.push_back(trim(text.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+    if (comma == std::string_view::npos) return items;
+    start = comma + 1;
+  }
+}
 
 }  // namespace oasis

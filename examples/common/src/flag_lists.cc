@@ -1,5 +1,7 @@
 #include "oasis/examples/flag_lists.h"
 
+#include "oasis/core/number_text.h"
+
 #include <cstdlib>
 #include <sstream>
 
@@ -31,12 +33,9 @@ StatusOr<std::vector<double>> ParseNumberListFlag(const std::string& text, const
   std::vector<double> values;
   std::stringstream stream(text);
   for (std::string item; std::getline(stream, item, ',');) {  // an empty item is refused too
-    char* end = nullptr;
-    const double value = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0') {
-      return InvalidArgumentError("--" + flag + ": '" + item + "' is not a number");
-    }
-    values.push_back(value);
+    const std::optional<double> value = ParseNumber(item);
+    if (!value.has_value()) return InvalidArgumentError("--" + flag + ": '" + item + "' is not a number");
+    values.push_back(*value);
   }
   if (values.empty()) return InvalidArgumentError("--" + flag + " is empty");
   return values;

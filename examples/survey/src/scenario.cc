@@ -104,6 +104,18 @@ Status Scenario::Validate() const {
   }
   OASIS_RETURN_IF_ERROR(c.status());
   OASIS_RETURN_IF_ERROR(active_slam.Validate().WithContext("scenario '" + name + "': planner"));
+  // The simulator sets these from the scenario: a value here would be silently replaced.
+  const PluginConfig given = active_slam.ToConfig();
+  const PluginConfig defaults = DefaultScenarioPlanner().ToConfig();
+  for (const std::string& key : ScenarioDerivedPlannerKeys()) {
+    if (given.values().count(key) == defaults.values().count(key) &&
+        (given.values().count(key) == 0 || given.values().at(key) == defaults.values().at(key))) {
+      continue;
+    }
+    return InvalidArgumentError("scenario '" + name + "': planner key '" + key +
+                                "' is taken from the scenario's own fields; leave it at its "
+                                "default (docs/scenario_file.md)");
+  }
   for (size_t i = 0; i < patches.size(); ++i) {
     const SaliencyPatch& p = patches[i];
     const std::string which = "scenario '" + name + "': patch " + std::to_string(i + 1) + " ";

@@ -1,7 +1,7 @@
 #include "oasis/survey/scenario_file.h"
 
 #include <algorithm>
-#include <charconv>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -139,38 +139,25 @@ std::string_view Trim(std::string_view text) {
   return text;
 }
 
-// Parses all of `text` with std::from_chars (locale-independent; a leading '+' is accepted).
-// Returns nullptr on success, otherwise what is wrong with the text.
-template <typename T>
-const char* ParseWhole(std::string_view text, T* value, const char* not_parsed, const char* out_of_range) {
-  if (text.size() > 1 && text[0] == '+' && text[1] != '+' && text[1] != '-') text.remove_prefix(1);
-  const char* end = text.data() + text.size();
-  const auto [ptr, error] = std::from_chars(text.data(), end, *value);
-  if (error != std::errc() && error != std::errc::result_out_of_range) return not_parsed;
-  if (ptr != end || text.empty()) return not_parsed;
-  if (error == std::errc::result_out_of_range) return out_of_range;
-  return nullptr;
-}
-
+// The whole of `text` as a finite number (or an int): nullptr, or what is wrong with the text.
 const char* ParseReal(std::string_view text, double* value) {
-  if (const char* problem = ParseWhole(text, value, "is not a number", "is out of the range of double")) return problem;
+  const std::optional<double> number = ParseNumber(text);
+  if (!number.has_value()) return "is not a number in the range of double";
+  *value = *number;
   return std::isfinite(*value) ? nullptr : "is not a finite number";
 }
 
-const char* ParseInteger(std::string_view text, int* value) {
-  return ParseWhole(text, value, "is not an integer", "is out of the range of int");
+const char* ParseInt(std::string_view text, int* value) {
+  const std::optional<int> number = oasis::ParseInteger(text);
+  if (!number.has_value()) return "is not an integer in the range of int";
+  *value = *number;
+  return nullptr;
 }
 
 // Parses `text` as exactly `count` comma-separated numbers; returns "" on success, otherwise
 // what is wrong with it.
 std::string ParseList(std::string_view text, size_t count, const char* what, std::vector<double>* values) {
-  std::vector<std::string_view> items;
-  for (size_t start = 0;;) {
-    const size_t comma = text.find(',', start);
-    items.push_back(Trim(text.substr(start, comma == std::string_view::npos ? comma : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
+  const std::vector<std::string_view> items = SplitList(text);
   if (items.size() != count) {
     return "has " + std::to_string(items.size()) + (items.size() == 1 ? " item" : " items") +
            ", expected " + std::to_string(count) + " comma-separated numbers (" + what + ")";
@@ -204,6 +191,7 @@ class LineContext {
 StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_name) {
   Scenario scenario;
   std::map<std::string, int> first_line;  // key -> the line it was first given on
+  std::map<std::string, int> planner_lines;  // planner key -> its line
   int first_key_line = 0;
   std::string first_key;
   bool patches_replaced = false;
@@ -231,17 +219,20 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
     }
     std::string key(key_text);
     const std::string as_written = key;
-    if (const std::optional<std::string> renamed = RenamedKey(key)) {
-      LOG(WARNING) << at.Where() << ": key '" << key << "' is deprecated: use '" << *renamed << "'";
-      key = *renamed;
-    }
+    const std::optional<std::string> renamed = RenamedKey(key);
+    if (renamed.has_value()) key = *renamed;
     const Key* entry = FindKey(key);
     static const Key kPlannerKey = Special("planner", KeyType::kPlanner);
     if (entry == nullptr && Contains(ScenarioPlannerKeys(), key)) entry = &kPlannerKey;
     if (entry == nullptr && Contains(ScenarioDerivedPlannerKeys(), key)) {
-      return InvalidArgumentError(at.Where() + ": key '" + key +
-                                  "' is a planner setting the simulator takes from the scenario "
-                                  "itself (docs/scenario_file.md)");
+      return InvalidArgumentError(
+          at.Where() + ": key '" + as_written + "'" +
+          (renamed.has_value() ? " (the planner's '" + key + "')" : std::string()) +
+          " is a planner setting the simulator takes from the scenario itself "
+          "(docs/scenario_file.md lists which key of the scenario gives it)");
+    }
+    if (renamed.has_value()) {
+      LOG(WARNING) << at.Where() << ": key '" << as_written << "' is deprecated: use '" << key << "'";
     }
     if (entry == nullptr) {
       return InvalidArgumentError(at.Where() + ": unknown key '" + key + "' in '" + std::string(line) +
@@ -306,7 +297,7 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
         if (const char* problem = ParseReal(value, &(scenario.*entry->real))) return at.Error(key, value, problem);
         break;
       case KeyType::kInt:
-        if (const char* problem = ParseInteger(value, &(scenario.*entry->integer))) return at.Error(key, value, problem);
+        if (const char* problem = ParseInt(value, &(scenario.*entry->integer))) return at.Error(key, value, problem);
         break;
       case KeyType::kSensorSigma:
         if (const char* problem = ParseReal(value, &(scenario.sensors.*entry->sensor))) {
@@ -314,6 +305,7 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
         }
         break;
       case KeyType::kPlanner: {
+        planner_lines.emplace(key, line_number);
         PluginConfig one;
         OASIS_RETURN_IF_ERROR(one.Set(key, std::string(value)).WithContext(at.Where()));
         const std::string where =
@@ -362,6 +354,19 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
     }
   }
   if (in.bad()) return UnavailableError(source_name + ": read error after line " + std::to_string(line_number));
+  // A planner setting out of range is named with the line that gave it.
+  const Status planner = scenario.active_slam.Validate();
+  if (!planner.ok()) {
+    for (const auto& [key, line] : planner_lines) {
+      const std::string& message = planner.message();
+      const std::size_t at = message.find(key);
+      const bool whole = at != std::string::npos &&
+                         (at + key.size() == message.size() ||
+                          !(std::isalnum(static_cast<unsigned char>(message[at + key.size()])) ||
+                            message[at + key.size()] == '_'));
+      if (whole) return planner.WithContext(LineContext(source_name, line).Where() + ": key '" + key + "'");
+    }
+  }
   OASIS_RETURN_IF_ERROR(scenario.Validate().WithContext(source_name));
   return scenario;
 }

@@ -148,6 +148,7 @@ Status SurveySimulator::Impl::SetUpPlugin() {
   settings.gp.keyframe_spacing = s.keyframe_spacing;
   settings.gp.trackline_spacing = s.trackline_spacing;
   settings.gp.survey_plane = plane;
+  settings.gp.survey_heading = 0.0;  // the chart's u axis is world x (seafloor) or the hull's
   settings.footprint = s.footprint;
   // SLAM tries no registration within 2·footprint of path back (SlamSession::ProposeLinks).
   settings.min_link_age = 2.0 * s.footprint / s.speed;

@@ -90,6 +90,7 @@ struct ActiveSlamSettings {
     std::string name;
     std::string doc;            // units, range and the paper's symbol
     std::string default_value;  // the text of ActiveSlamSettings{}'s value; "" when absent
+    bool is_bool = false;       // true/false (a flag may be given as --key and --nokey)
   };
   // Every key, in the order of the fields above.
   static std::vector<Key> Keys();

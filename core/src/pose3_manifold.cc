@@ -1,4 +1,4 @@
-#include "oasis/factors/pose3_manifold.h"
+#include "oasis/core/pose3_manifold.h"
 
 #include <Eigen/Geometry>
 

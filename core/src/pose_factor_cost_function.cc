@@ -1,8 +1,8 @@
-#include "oasis/factors/pose_factor_cost_function.h"
+#include "oasis/core/pose_factor_cost_function.h"
 
 #include <array>
 
-#include "oasis/factors/pose3_manifold.h"
+#include "oasis/core/pose3_manifold.h"
 
 namespace oasis {
 

@@ -1,4 +1,4 @@
-#include "oasis/factors/pose_factor_cost_function.h"
+#include "oasis/core/pose_factor_cost_function.h"
 
 #include <ceres/problem.h>
 #include <ceres/solver.h>
@@ -13,7 +13,7 @@
 #include "oasis/factors/attitude_factor.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/depth_factor.h"
-#include "oasis/factors/pose3_manifold.h"
+#include "oasis/core/pose3_manifold.h"
 #include "oasis/factors/pose_prior_factor.h"
 #include "oasis/factors/relative_pose_factor.h"
 #include "testing/numeric_jacobian.h"
