@@ -35,10 +35,17 @@ set(OASIS_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 include(OasisTargets)
 
+add_subdirectory(base)
 add_subdirectory(core)
 add_subdirectory(factors)
 add_subdirectory(planning)
 add_subdirectory(plugins)
+# Libraries of the programs, tests and benchmarks (static, not installed).
+if(OASIS_BUILD_EXAMPLES OR OASIS_BUILD_BENCHMARKS OR OASIS_BUILD_TESTS)
+  add_subdirectory(support)
+  add_subdirectory(imagery)
+  add_subdirectory(simulation)
+endif()
 if(OASIS_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -3,33 +3,33 @@
 if(TARGET oasis::core)
   oasis_add_program(bench_backend
     SOURCES backend/bench_backend.cc backend/ceres_example_formulation.cc
-    DEPS oasis::core oasis::examples_common Ceres::ceres gflags glog::glog)
+    DEPS oasis::core oasis::support Ceres::ceres gflags glog::glog)
   target_compile_definitions(bench_backend PRIVATE OASIS_SHARED_DATA_DIR="${OASIS_SHARED_DATA_DIR}")
 endif()
 if(TARGET oasis::plugins)
   oasis_add_program(bench_candidate_eval
     SOURCES planning/bench_candidate_eval.cc
-    DEPS oasis::planning oasis::plugins oasis::core oasis::examples_common gflags glog::glog)
+    DEPS oasis::planning oasis::plugins oasis::core oasis::support gflags glog::glog)
 endif()
 if(TARGET oasis::survey)
   oasis_add_program(bench_planning_event
     SOURCES planning/bench_planning_event.cc
-    DEPS oasis::survey oasis::examples_common gflags glog::glog)
+    DEPS oasis::survey oasis::support gflags glog::glog)
   oasis_add_program(bench_stale_linearization
     SOURCES planning/bench_stale_linearization.cc
-    DEPS oasis::survey oasis::core oasis::examples_common gflags glog::glog)
+    DEPS oasis::survey oasis::core oasis::support gflags glog::glog)
   oasis_add_program(bench_false_registrations
     SOURCES survey/bench_false_registrations.cc
-    DEPS oasis::survey oasis::examples_common gflags glog::glog)
+    DEPS oasis::survey oasis::support gflags glog::glog)
 endif()
 if(TARGET oasis::rendered_survey)
   oasis_add_program(bench_predictions
     SOURCES survey/bench_predictions.cc
-    DEPS oasis::rendered_survey oasis::survey oasis::examples_common gflags glog::glog)
+    DEPS oasis::rendered_survey oasis::survey oasis::support gflags glog::glog)
   oasis_add_program(bench_tradeoff
     SOURCES survey/bench_tradeoff.cc survey/tradeoff_sweep.cc survey/tradeoff_report.cc
-    DEPS oasis::rendered_survey oasis::survey oasis::plot oasis::examples_common gflags glog::glog)
+    DEPS oasis::rendered_survey oasis::survey oasis::plot oasis::support gflags glog::glog)
   oasis_add_program(bench_imagery
     SOURCES imagery/bench_imagery.cc
-    DEPS oasis::rendered_survey oasis::examples_common gflags glog::glog)
+    DEPS oasis::rendered_survey oasis::support gflags glog::glog)
 endif()

@@ -1,9 +1,3 @@
-# oasis::base — Status, Pose3 and SO(3) maths (Eigen only).
-file(GLOB OASIS_BASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/base/*.cc)
-oasis_add_library(NAME base INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include
-  SOURCES ${OASIS_BASE_SOURCES}
-  PUBLIC_DEPS Eigen3::Eigen)
-
 # oasis::snapshot — the linearized information snapshot, its builder for any SLAM system, and
 # covariance recovery by sparse Cholesky (CHOLMOD). No Ceres: what a planner or plugin needs.
 file(GLOB OASIS_SNAPSHOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/snapshot/*.cc)

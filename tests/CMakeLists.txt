@@ -1,11 +1,13 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3.9 REQUIRED)
 include(GoogleTest)
 
 # Shared test helpers (tests/testing): reference-data lookup, numeric differentiation, graphs.
 file(GLOB OASIS_TESTING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testing/*.cc)
 add_library(oasis_testing STATIC ${OASIS_TESTING_SOURCES})
 target_include_directories(oasis_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(oasis_testing PUBLIC oasis::core oasis::planning oasis::plugins Ceres::ceres GTest::gtest)
+target_link_libraries(oasis_testing PUBLIC oasis::core oasis::planning oasis::plugins Ceres::ceres GTest::gtest
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(oasis_testing PUBLIC
   OASIS_SHARED_DATA_DIR="${OASIS_SHARED_DATA_DIR}"
   OASIS_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -14,12 +14,12 @@
 #include <vector>
 
 #include "ceres_example_formulation.h"
-#include "oasis/core/atomic_file.h"
+#include "oasis/base/atomic_file.h"
 #include "oasis/core/g2o_io.h"
 #include "oasis/core/g2o_pose_graph.h"
 #include "oasis/core/initialization.h"
-#include "oasis/examples/flag_lists.h"
-#include "oasis/examples/json_writer.h"
+#include "oasis/support/flag_lists.h"
+#include "oasis/support/json_writer.h"
 
 DEFINE_string(data_dir, OASIS_SHARED_DATA_DIR "/posegraphs", "folder with the g2o datasets");
 DEFINE_string(datasets,

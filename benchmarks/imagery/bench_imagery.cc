@@ -23,9 +23,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "oasis/core/atomic_file.h"
-#include "oasis/core/so3.h"
-#include "oasis/examples/json_writer.h"
+#include "oasis/base/atomic_file.h"
+#include "oasis/base/so3.h"
+#include "oasis/support/json_writer.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/imagery/image_saliency.h"
 #include "oasis/imagery/two_view_registration.h"

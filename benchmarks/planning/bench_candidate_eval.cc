@@ -36,12 +36,12 @@
 #include <string>
 #include <vector>
 
-#include "oasis/core/atomic_file.h"
+#include "oasis/base/atomic_file.h"
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/core/g2o_pose_graph.h"
-#include "oasis/core/number_text.h"
-#include "oasis/examples/json_writer.h"
-#include "oasis/examples/lawnmower_graph.h"
+#include "oasis/base/number_text.h"
+#include "oasis/support/json_writer.h"
+#include "oasis/support/lawnmower_graph.h"
 #include "oasis/factors/attitude_factor.h"
 #include "oasis/factors/depth_factor.h"
 #include "oasis/planning/camera_mount.h"

@@ -28,11 +28,11 @@
 #include <unordered_map>
 #include <vector>
 
-#include "oasis/core/atomic_file.h"
+#include "oasis/base/atomic_file.h"
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/core/g2o_pose_graph.h"
-#include "oasis/examples/json_writer.h"
-#include "oasis/examples/lawnmower_graph.h"
+#include "oasis/support/json_writer.h"
+#include "oasis/support/lawnmower_graph.h"
 #include "oasis/survey/survey_output.h"
 
 DEFINE_string(graph, "", "a g2o file (default: a synthetic lawnmower survey)");

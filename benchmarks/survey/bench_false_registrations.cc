@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "oasis/core/atomic_file.h"
-#include "oasis/examples/flag_lists.h"
-#include "oasis/examples/json_writer.h"
+#include "oasis/base/atomic_file.h"
+#include "oasis/support/flag_lists.h"
+#include "oasis/support/json_writer.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
 #include "oasis/survey/survey_simulator.h"

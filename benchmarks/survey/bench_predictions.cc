@@ -26,9 +26,9 @@
 #include <thread>
 #include <vector>
 
-#include "oasis/core/atomic_file.h"
-#include "oasis/examples/flag_lists.h"
-#include "oasis/examples/json_writer.h"
+#include "oasis/base/atomic_file.h"
+#include "oasis/support/flag_lists.h"
+#include "oasis/support/json_writer.h"
 #include "oasis/planning/link_calibration.h"
 #include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"

@@ -30,8 +30,8 @@
 #include <thread>
 #include <vector>
 
-#include "oasis/core/atomic_file.h"
-#include "oasis/examples/flag_lists.h"
+#include "oasis/base/atomic_file.h"
+#include "oasis/support/flag_lists.h"
 #include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_simulator.h"

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <map>
 
-#include "oasis/examples/json_writer.h"
+#include "oasis/support/json_writer.h"
 #include "oasis/plot/figure.h"
 #include "oasis/survey/survey_output.h"
 

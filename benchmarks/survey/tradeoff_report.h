@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "tradeoff_sweep.h"
 
 namespace oasis::benchmarks {

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "oasis/core/number_text.h"
-#include "oasis/examples/flag_lists.h"
+#include "oasis/base/number_text.h"
+#include "oasis/support/flag_lists.h"
 
 namespace oasis::benchmarks {
 namespace {

@@ -12,8 +12,8 @@
 #include <unordered_set>
 #include <utility>
 
-#include "oasis/core/atomic_file.h"
-#include "oasis/core/number_text.h"
+#include "oasis/base/atomic_file.h"
+#include "oasis/base/number_text.h"
 #include "oasis/factors/whitening.h"
 
 namespace oasis {

@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 
-#include "oasis/core/so3.h"
+#include "oasis/base/so3.h"
 
 namespace oasis {
 namespace {

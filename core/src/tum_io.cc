@@ -6,8 +6,8 @@
 #include <ostream>
 #include <sstream>
 
-#include "oasis/core/atomic_file.h"
-#include "oasis/core/number_text.h"
+#include "oasis/base/atomic_file.h"
+#include "oasis/base/number_text.h"
 
 namespace oasis {
 namespace {

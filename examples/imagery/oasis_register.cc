@@ -14,9 +14,9 @@
 
 #include <cstdio>
 
-#include "oasis/core/atomic_file.h"
-#include "oasis/core/so3.h"
-#include "oasis/examples/json_writer.h"
+#include "oasis/base/atomic_file.h"
+#include "oasis/base/so3.h"
+#include "oasis/support/json_writer.h"
 #include "oasis/imagery/image_saliency.h"
 #include "oasis/imagery/two_view_registration.h"
 

@@ -9,9 +9,9 @@
 
 #include <cstdio>
 
-#include "oasis/core/atomic_file.h"
-#include "oasis/examples/flag_lists.h"
-#include "oasis/examples/json_writer.h"
+#include "oasis/base/atomic_file.h"
+#include "oasis/support/flag_lists.h"
+#include "oasis/support/json_writer.h"
 #include "oasis/imagery/image_saliency.h"
 
 DEFINE_string(image, "", "the image");

@@ -1,4 +1,4 @@
 oasis_add_program(oasis_optimize SOURCES oasis_optimize.cc
-  DEPS oasis::core oasis::examples_common gflags glog::glog)
+  DEPS oasis::core oasis::support gflags glog::glog)
 oasis_add_program(oasis_generate_graph SOURCES oasis_generate_graph.cc
-  DEPS oasis::core oasis::examples_common gflags glog::glog)
+  DEPS oasis::core oasis::support gflags glog::glog)

@@ -9,7 +9,7 @@
 
 #include "oasis/core/g2o_io.h"
 #include "oasis/core/tum_io.h"
-#include "oasis/examples/lawnmower_graph.h"
+#include "oasis/support/lawnmower_graph.h"
 
 DEFINE_string(output, "", "write the pose graph here (g2o); required");
 DEFINE_string(ground_truth, "", "write the true trajectory here (TUM)");

@@ -14,13 +14,13 @@
 #include <limits>
 #include <string>
 
-#include "oasis/core/atomic_file.h"
+#include "oasis/base/atomic_file.h"
 #include "oasis/core/g2o_io.h"
 #include "oasis/core/g2o_pose_graph.h"
 #include "oasis/core/initialization.h"
 #include "oasis/core/pose_graph.h"
 #include "oasis/core/tum_io.h"
-#include "oasis/examples/json_writer.h"
+#include "oasis/support/json_writer.h"
 
 DEFINE_string(input, "", "g2o file to optimize (VERTEX_SE3:QUAT, EDGE_SE3:QUAT, FIX)");
 DEFINE_string(output, "", "write the optimized graph here (g2o)");

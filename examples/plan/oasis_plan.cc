@@ -22,13 +22,13 @@
 #include <utility>
 #include <vector>
 
-#include "oasis/core/atomic_file.h"
+#include "oasis/base/atomic_file.h"
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/core/g2o_io.h"
 #include "oasis/core/g2o_pose_graph.h"
-#include "oasis/core/number_text.h"
+#include "oasis/base/number_text.h"
 #include "oasis/core/pose_graph.h"
-#include "oasis/examples/json_writer.h"
+#include "oasis/support/json_writer.h"
 #include "oasis/planning/path_evaluator.h"
 #include "oasis/plugins/active_slam_plugin.h"
 #include "plan_inputs.h"

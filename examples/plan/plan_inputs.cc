@@ -7,7 +7,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "oasis/core/number_text.h"
+#include "oasis/base/number_text.h"
 
 namespace oasis::plan {
 namespace {

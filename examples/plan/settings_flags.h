@@ -6,7 +6,7 @@
 #include <map>
 #include <string>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/plugins/active_slam_settings.h"
 
 namespace oasis::plan {

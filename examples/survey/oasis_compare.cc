@@ -23,9 +23,9 @@
 #include <sstream>
 #include <thread>
 
-#include "oasis/core/atomic_file.h"
-#include "oasis/examples/json_writer.h"
-#include "oasis/examples/flag_lists.h"
+#include "oasis/base/atomic_file.h"
+#include "oasis/support/json_writer.h"
+#include "oasis/support/flag_lists.h"
 #include "oasis/planning/reduced_path_evaluator.h"
 #include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"

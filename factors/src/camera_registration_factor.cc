@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "oasis/core/so3.h"
+#include "oasis/base/so3.h"
 #include "oasis/factors/whitening.h"
 
 namespace oasis {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "oasis/core/enum_text.h"
+#include "oasis/base/enum_text.h"
 
 namespace oasis {
 

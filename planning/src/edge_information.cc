@@ -5,7 +5,7 @@
 #include <map>
 #include <sstream>
 
-#include "oasis/core/so3.h"
+#include "oasis/base/so3.h"
 #include "oasis/factors/attitude_factor.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/depth_factor.h"

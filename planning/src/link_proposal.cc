@@ -7,8 +7,8 @@
 #include <optional>
 #include <utility>
 
-#include "oasis/core/enum_text.h"
-#include "oasis/core/number_text.h"
+#include "oasis/base/enum_text.h"
+#include "oasis/base/number_text.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/factor_information.h"
 #include "oasis/planning/link_calibration.h"

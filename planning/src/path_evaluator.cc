@@ -7,7 +7,7 @@
 #include <string>
 
 #include "oasis/core/covariance_recovery.h"
-#include "oasis/core/enum_text.h"
+#include "oasis/base/enum_text.h"
 #include "oasis/core/snapshot_builder.h"
 
 namespace oasis {

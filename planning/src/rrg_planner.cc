@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "oasis/core/enum_text.h"
+#include "oasis/base/enum_text.h"
 
 namespace oasis {
 

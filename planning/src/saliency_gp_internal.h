@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/planning/saliency_gp.h"
 
 namespace oasis {

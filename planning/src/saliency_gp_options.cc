@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "oasis/core/enum_text.h"
+#include "oasis/base/enum_text.h"
 #include "oasis/planning/saliency_gp.h"
 #include "saliency_gp_internal.h"
 

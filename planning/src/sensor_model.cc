@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "oasis/core/number_text.h"
+#include "oasis/base/number_text.h"
 
 namespace oasis {
 namespace {

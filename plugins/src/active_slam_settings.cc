@@ -6,7 +6,7 @@
 
 #include <glog/logging.h>
 
-#include "oasis/core/number_text.h"
+#include "oasis/base/number_text.h"
 
 namespace oasis {
 namespace {

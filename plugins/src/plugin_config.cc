@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "oasis/core/number_text.h"
+#include "oasis/base/number_text.h"
 
 namespace oasis {
 namespace {

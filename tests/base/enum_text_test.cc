@@ -1,4 +1,4 @@
-#include "oasis/core/enum_text.h"
+#include "oasis/base/enum_text.h"
 
 #include <gtest/gtest.h>
 

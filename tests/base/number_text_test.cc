@@ -1,5 +1,5 @@
 // Exact number text: the shortest decimal that reads back as the same double.
-#include "oasis/core/number_text.h"
+#include "oasis/base/number_text.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "oasis/core/so3.h"
+#include "oasis/base/so3.h"
 
 #include <gtest/gtest.h>
 

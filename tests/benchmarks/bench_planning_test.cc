@@ -18,18 +18,21 @@ TEST(BenchCandidateEvalTest, SmallGraphsAgreeWithTheReference) {
       "bench_candidate_eval",
       "--poses=200,400 --candidates=80 --naive_candidates=4 --fast_repeats=1 --json=" + json);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const std::string table = testing::ReadFile(json);
-  EXPECT_NE(table.find("\"poses\": 400"), std::string::npos) << table;
-  const double error = testing::JsonNumber(table, "max_rel_error");
-  EXPECT_LE(error, 1e-9) << table;  // the first row's
-  EXPECT_GT(testing::JsonNumber(table, "naive_ms"), 0.0) << table;
-  EXPECT_GT(testing::JsonNumber(table, "fast_ms"), 0.0) << table;
-  EXPECT_GT(testing::JsonNumber(table, "expected_registrations_per_candidate"), 1.0) << table;
-  // The horizon after every candidate, with registrations along it, agrees with the reference.
-  EXPECT_GT(testing::JsonNumber(table, "horizon_steps"), 10.0) << table;
-  EXPECT_GT(testing::JsonNumber(table, "horizon_expected_registrations"), 1.0) << table;
-  EXPECT_GT(testing::JsonNumber(table, "horizon_ms"), 0.0) << table;
-  EXPECT_LE(testing::JsonNumber(table, "horizon_max_rel_error"), 1e-9) << table;
+  const nlohmann::json table = testing::ParseJson(testing::ReadFile(json));
+  ASSERT_EQ(table["rows"].size(), 2u) << table.dump();
+  EXPECT_EQ(testing::JsonNumber(table, "/rows/1/poses"), 400.0);
+  for (const std::string row : {"/rows/0/", "/rows/1/"}) {
+    SCOPED_TRACE(row);
+    EXPECT_LE(testing::JsonNumber(table, row + "max_rel_error"), 1e-9);
+    EXPECT_GT(testing::JsonNumber(table, row + "naive_ms"), 0.0);
+    EXPECT_GT(testing::JsonNumber(table, row + "fast_ms"), 0.0);
+    EXPECT_GT(testing::JsonNumber(table, row + "expected_registrations_per_candidate"), 1.0);
+    // The horizon after every candidate, with registrations along it, agrees with the reference.
+    EXPECT_GT(testing::JsonNumber(table, row + "horizon_steps"), 10.0);
+    EXPECT_GT(testing::JsonNumber(table, row + "horizon_expected_registrations"), 1.0);
+    EXPECT_GT(testing::JsonNumber(table, row + "horizon_ms"), 0.0);
+    EXPECT_LE(testing::JsonNumber(table, row + "horizon_max_rel_error"), 1e-9);
+  }
 }
 
 TEST(BenchCandidateEvalTest, RefusesASizeThatIsNotWholeTracklinePairs) {
@@ -57,22 +60,22 @@ TEST(BenchStaleLinearizationTest, ExactOnAChainAndCloseWithLoopClosures) {
   ProgramRun run = testing::RunProgram(
       "bench_stale_linearization", "--graph=" + file + " --first=10 --step=10 --json=" + json);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  std::string table = testing::ReadFile(json);
+  nlohmann::json table = testing::ParseJson(testing::ReadFile(json));
   // (Up to the optimizer's tolerance: re-optimizing moves the old vertices by well under 1e-6 m.)
-  EXPECT_LE(testing::JsonNumber(table, "largest_shift_m"), 1e-6) << table;
-  EXPECT_LE(testing::JsonNumber(table, "largest_current_uncertainty_relative_error"), 1e-7) << table;
-  EXPECT_LE(testing::JsonNumber(table, "largest_marginal_relative_error"), 1e-7) << table;
+  EXPECT_LE(testing::JsonNumber(table, "/largest_shift_m"), 1e-6);
+  EXPECT_LE(testing::JsonNumber(table, "/largest_current_uncertainty_relative_error"), 1e-7);
+  EXPECT_LE(testing::JsonNumber(table, "/largest_marginal_relative_error"), 1e-7);
 
   const std::string survey = testing::ScratchFile("bench_planning_test_", "stale_survey.json");
   run = testing::RunProgram("bench_stale_linearization",
                             "--poses=240 --first=80 --step=40 --json=" + survey);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  table = testing::ReadFile(survey);
-  EXPECT_GT(testing::JsonNumber(table, "largest_shift_m"), 1e-3) << table;
-  EXPECT_GT(testing::JsonNumber(table, "largest_marginal_relative_error"), 0.0) << table;
-  const double error = testing::JsonNumber(table, "largest_current_uncertainty_relative_error");
-  EXPECT_GT(error, 0.0) << table;
-  EXPECT_LT(error, 0.01) << table;
+  table = testing::ParseJson(testing::ReadFile(survey));
+  EXPECT_GT(testing::JsonNumber(table, "/largest_shift_m"), 1e-3);
+  EXPECT_GT(testing::JsonNumber(table, "/largest_marginal_relative_error"), 0.0);
+  const double error = testing::JsonNumber(table, "/largest_current_uncertainty_relative_error");
+  EXPECT_GT(error, 0.0);
+  EXPECT_LT(error, 0.01);
 }
 
 TEST(BenchStaleLinearizationTest, RefusesAFirstEventOutOfRange) {
@@ -91,10 +94,11 @@ TEST(BenchPlanningEventTest, PrintsEveryPlanningEvent) {
       "bench_planning_event", "--scenario_file=" + scenario + " --budget_ms=0 --json=" + json);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("propagated"), std::string::npos) << run.output;
-  const std::string table = testing::ReadFile(json);
-  EXPECT_NE(table.find("\"events\": [{"), std::string::npos) << table;
-  EXPECT_EQ(testing::JsonNumber(table, "budget_ms"), 0.0) << table;
-  EXPECT_EQ(testing::JsonNumber(table, "iterations"), 3.0) << table;
+  const nlohmann::json table = testing::ParseJson(testing::ReadFile(json));
+  EXPECT_GT(testing::JsonAt(table, "/events").size(), 0u) << table.dump();
+  EXPECT_EQ(testing::JsonNumber(table, "/events/0/iterations"), 3.0);
+  EXPECT_EQ(testing::JsonNumber(table, "/budget_ms"), 0.0);
+  EXPECT_EQ(testing::JsonNumber(table, "/iterations"), 3.0);
 }
 
 TEST(BenchPlanningEventTest, RefusesAnUnknownScenario) {

@@ -14,20 +14,20 @@ using testing::ProgramRun;
 TEST(BenchPredictionsTest, WritesThePooledFigures) {
   const std::string scenario = testing::WriteScratchFile(
       "bench_predictions_test_", "tiny.scenario",
-      "base = basin-band\nname = tiny\nlength_u = 4\nlength_v = 1.8\nthreshold = 2e-5\n");
+      "base = basin-band\nname = tiny\nlength_u = 4\nlength_v = 1.8\nuncertainty_threshold = 2e-5\n");
   const std::string json = testing::ScratchFile("bench_predictions_test_", "figures.json");
   const ProgramRun run = testing::RunProgram(
       "bench_predictions", "--scenario_file=" + scenario + " --seeds=1,2 --iterations=3 --jobs=1 --json=" + json);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("reliability (all attempts, all seeds)"), std::string::npos) << run.output;
-  const std::string figures = testing::ReadFile(json);
-  EXPECT_EQ(testing::JsonNumber(figures, "iterations"), 3.0) << figures;
-  EXPECT_GT(testing::JsonNumber(figures, "events"), 0.0) << figures;
-  EXPECT_GE(testing::JsonNumber(figures, "expected_registrations"), 0.0) << figures;
-  EXPECT_GT(testing::JsonNumber(figures, "wall_seconds"), 0.0) << figures;
-  const double chance = testing::JsonNumber(figures, "calibrated_chance_within_tolerance");
-  EXPECT_GE(chance, 0.0) << figures;
-  EXPECT_LE(chance, 1.0) << figures;
+  const nlohmann::json figures = testing::ParseJson(testing::ReadFile(json));
+  EXPECT_EQ(testing::JsonNumber(figures, "/iterations"), 3.0);
+  EXPECT_GT(testing::JsonNumber(figures, "/events"), 0.0);
+  EXPECT_GE(testing::JsonNumber(figures, "/expected_registrations"), 0.0);
+  EXPECT_GT(testing::JsonNumber(figures, "/wall_seconds"), 0.0);
+  const double chance = testing::JsonNumber(figures, "/calibrated_chance_within_tolerance");
+  EXPECT_GE(chance, 0.0);
+  EXPECT_LE(chance, 1.0);
   EXPECT_NE(run.output.find("calibrated predictions would leave every one of those bins within 0.10"),
             std::string::npos) << run.output;
 }

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <regex>
+#include <map>
 #include <string>
 
 #include "testing/program.h"
@@ -32,14 +32,27 @@ std::string Directory(const std::string& name) {
   return path;
 }
 
-std::string WithoutCpuSeconds(const std::string& json) {
-  return std::regex_replace(json, std::regex("\"cpu_seconds\": [-+.0-9eE]+"), "\"cpu_seconds\": X");
+// The report without its CPU times, which differ between runs.
+nlohmann::json WithoutCpuSeconds(nlohmann::json json) {
+  if (json.is_object()) {
+    json.erase("cpu_seconds");
+    for (auto& [key, value] : json.items()) value = WithoutCpuSeconds(value);
+  } else if (json.is_array()) {
+    for (nlohmann::json& value : json) value = WithoutCpuSeconds(value);
+  }
+  return json;
 }
 
-int Count(const std::string& text, const std::string& what) {
-  int count = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++count;
-  return count;
+// Each strategy's points' settings, and whether each is the strategy's default.
+std::map<std::string, bool> Settings(const nlohmann::json& report) {
+  std::map<std::string, bool> settings;
+  const nlohmann::json strategies = testing::JsonAt(report, "/strategies");
+  for (const auto& [strategy, points] : strategies.items()) {
+    for (const nlohmann::json& point : points) {
+      settings[strategy + ":" + point.at("setting").get<std::string>()] = point.at("default").get<bool>();
+    }
+  }
+  return settings;
 }
 
 TEST(BenchTradeoffTest, ShardsMergeIntoTheUnshardedReport) {
@@ -47,16 +60,15 @@ TEST(BenchTradeoffTest, ShardsMergeIntoTheUnshardedReport) {
   const std::string whole = Directory("whole");
   const ProgramRun unsharded = testing::RunProgram("bench_tradeoff", SweepFlags(scenario) + " --out=" + whole);
   ASSERT_EQ(unsharded.exit_code, 0) << unsharded.output;
-  const std::string report = testing::ReadFile(whole + "/tradeoff.json");
+  const nlohmann::json report = testing::ParseJson(testing::ReadFile(whole + "/tradeoff.json"));
   EXPECT_TRUE(testing::FileExists(whole + "/tradeoff.png"));
   EXPECT_TRUE(testing::FileExists(whole + "/runs-1-of-1.csv"));
   // 1 open-loop + 2 DET (1 and the default 2) + 2 PDN + 2 proposed (0.5 and the default 0.9).
-  EXPECT_EQ(Count(report, "\"setting\""), 7) << report;
-  EXPECT_EQ(Count(report, "\"default\": true"), 4) << report;
-  for (const char* setting : {"\"det_every=2\", \"default\": true", "\"pdn_trigger=1\", \"default\": true",
-                              "\"alpha=0.9\", \"default\": true", "\"alpha=0.5\", \"default\": false"}) {
-    EXPECT_NE(report.find(setting), std::string::npos) << setting << "\n" << report;
-  }
+  const std::map<std::string, bool> expected = {
+      {"open-loop:", true},         {"det:det_every=1", false},  {"det:det_every=2", true},
+      {"pdn:pdn_trigger=0.8", false}, {"pdn:pdn_trigger=1", true}, {"proposed:alpha=0.5", false},
+      {"proposed:alpha=0.9", true}};
+  EXPECT_EQ(Settings(report), expected) << report.dump(2);
   EXPECT_NE(unsharded.output.find("proposed front at pdn's default path"), std::string::npos) << unsharded.output;
 
   std::string shard_directories;
@@ -72,7 +84,8 @@ TEST(BenchTradeoffTest, ShardsMergeIntoTheUnshardedReport) {
   const ProgramRun merge = testing::RunProgram("bench_tradeoff", "--merge --out=" + merged + shard_directories);
   ASSERT_EQ(merge.exit_code, 0) << merge.output;
   EXPECT_NE(merge.output.find("merged 3 run files, 14 runs"), std::string::npos) << merge.output;
-  EXPECT_EQ(WithoutCpuSeconds(testing::ReadFile(merged + "/tradeoff.json")), WithoutCpuSeconds(report));
+  EXPECT_EQ(WithoutCpuSeconds(testing::ParseJson(testing::ReadFile(merged + "/tradeoff.json"))),
+            WithoutCpuSeconds(report));
 
   // Two of the three shards: the missing one is named and nothing is written.
   const std::string partial = Directory("partial");

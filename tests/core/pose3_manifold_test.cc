@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "oasis/core/pose3.h"
-#include "oasis/core/so3.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/so3.h"
 #include "testing/numeric_jacobian.h"
 
 namespace oasis {

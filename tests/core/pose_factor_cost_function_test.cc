@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "oasis/core/so3.h"
+#include "oasis/base/so3.h"
 #include "oasis/factors/attitude_factor.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/depth_factor.h"

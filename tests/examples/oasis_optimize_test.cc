@@ -67,19 +67,23 @@ TEST(OasisOptimizeTest, OptimizesAndWritesEveryOutput) {
   ASSERT_TRUE(FileExists(tum));
   std::stringstream summary;
   summary << std::ifstream(json).rdbuf();
-  for (const char* key : {"\"num_nodes\": 9", "\"num_edges\": 11", "\"initial_cost\"",
-                          "\"final_cost\"", "\"iterations\"", "\"termination\": \"CONVERGENCE\"",
-                          "\"solve_seconds\"", "\"total_seconds\""}) {
-    EXPECT_NE(summary.str().find(key), std::string::npos) << key << " in " << summary.str();
+  const nlohmann::json first = testing::ParseJson(summary.str());
+  EXPECT_EQ(JsonNumber(first, "/num_nodes"), 9.0);
+  EXPECT_EQ(JsonNumber(first, "/num_edges"), 11.0);
+  EXPECT_EQ(testing::JsonAt(first, "/termination"), "CONVERGENCE");
+  EXPECT_GT(JsonNumber(first, "/iterations"), 0.0);
+  for (const char* key : {"/initial_cost", "/solve_seconds", "/total_seconds"}) {
+    EXPECT_GE(JsonNumber(first, key), 0.0) << key;
   }
   // The optimized graph reads back at the optimum: it starts where the first run ended.
-  const double optimum = JsonNumber(summary.str(), "final_cost");
+  const double optimum = JsonNumber(first, "/final_cost");
   const ProgramRun again = RunOptimize("--input=" + output + " --init=odometry --json=" + json);
   ASSERT_EQ(again.exit_code, 0) << again.output;
   std::stringstream second;
   second << std::ifstream(json).rdbuf();
-  EXPECT_NEAR(JsonNumber(second.str(), "initial_cost"), optimum, 1e-9 * optimum) << second.str();
-  EXPECT_NEAR(JsonNumber(second.str(), "final_cost"), optimum, 1e-9 * optimum) << second.str();
+  const nlohmann::json again_json = testing::ParseJson(second.str());
+  EXPECT_NEAR(JsonNumber(again_json, "/initial_cost"), optimum, 1e-9 * optimum);
+  EXPECT_NEAR(JsonNumber(again_json, "/final_cost"), optimum, 1e-9 * optimum);
 }
 
 TEST(OasisOptimizeTest, CubicleNeedsExplicitRepair) {

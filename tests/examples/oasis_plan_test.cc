@@ -103,23 +103,11 @@ class OasisPlanTest : public ::testing::Test {
   // The inputs and a small event: 10 iterations, revisits of at most 12 m.
   std::string Arguments(const std::string& json) const {
     return "--graph=" + graph_ + " --saliency=" + saliency_ + " --lookahead=" + lookahead_ +
-           " --iterations=10 --max_revisit_distance=12 --seed=3 --json=" + json;
+           " --iterations=10 --budget_ms=0 --max_revisit_distance=12 --seed=3 --json=" + json;
   }
 
   std::string graph_, saliency_, lookahead_;
 };
-
-// The text of the JSON array after "key": (up to its closing bracket).
-std::string JsonArray(const std::string& json, const std::string& key) {
-  const size_t at = json.find("\"" + key + "\": [");
-  if (at == std::string::npos) return "";
-  int depth = 0;
-  for (size_t k = json.find('[', at); k < json.size(); ++k) {
-    depth += json[k] == '[' ? 1 : json[k] == ']' ? -1 : 0;
-    if (depth == 0) return json.substr(at, k + 1 - at);
-  }
-  return "";
-}
 
 TEST_F(OasisPlanTest, WritesThePlanAsJson) {
   const std::string json_path = ScratchFile("plan.json");
@@ -127,21 +115,23 @@ TEST_F(OasisPlanTest, WritesThePlanAsJson) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("propagated"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("action "), std::string::npos) << run.output;
-  const std::string json = ReadFile(json_path);
+  const nlohmann::json json = testing::ParseJson(ReadFile(json_path));
+  const nlohmann::json action = testing::JsonAt(json, "/action");
+  EXPECT_TRUE(action == "explore" || action == "revisit") << action;
+  EXPECT_EQ(testing::JsonAt(json, "/status"), "iterations done");
+  EXPECT_EQ(testing::JsonNumber(json, "/stats/iterations"), 10.0);
   for (const char* key :
-       {"\"action\": ", "\"status\": \"iterations done\"", "\"predicted_uncertainty\": ",
-        "\"predicted_length_m\": ", "\"revisit_distance_m\": ", "\"explore_uncertainty\": ",
-        "\"threshold\": ", "\"path\": [[", "\"revisit_path\": [", "\"stats\": {",
-        "\"candidates_propagated\": ", "\"candidates_processed\": ", "\"iterations\": 10",
-        "\"vertices\": ", "\"edges\": ", "\"total_seconds\": ", "\"seconds_to_best\": "}) {
-    EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
+       {"/predicted_uncertainty", "/predicted_length_m", "/revisit_distance_m",
+        "/explore_uncertainty", "/threshold", "/stats/candidates_propagated",
+        "/stats/candidates_processed", "/stats/vertices", "/stats/edges", "/stats/total_seconds",
+        "/stats/seconds_to_best"}) {
+    EXPECT_GE(testing::JsonNumber(json, key), 0.0) << key;
   }
-  EXPECT_TRUE(json.find("\"action\": \"explore\"") != std::string::npos ||
-              json.find("\"action\": \"revisit\"") != std::string::npos)
-      << json;
+  EXPECT_TRUE(testing::JsonAt(json, "/revisit_path").is_array());
   // The selected path ends at the last look-ahead pose.
-  const std::string path = JsonArray(json, "path");
-  EXPECT_NE(path.find("[4.5, 6, -5]]"), std::string::npos) << path;
+  const nlohmann::json path = testing::JsonAt(json, "/path");
+  ASSERT_TRUE(path.is_array() && !path.empty()) << path;
+  EXPECT_EQ(path.back(), nlohmann::json::array({4.5, 6, -5})) << path;
 }
 
 TEST_F(OasisPlanTest, SameSeedAndIterationsGiveTheSamePlan) {
@@ -151,12 +141,15 @@ TEST_F(OasisPlanTest, SameSeedAndIterationsGiveTheSamePlan) {
   const ProgramRun second = RunPlan(Arguments(second_path));
   ASSERT_EQ(first.exit_code, 0) << first.output;
   ASSERT_EQ(second.exit_code, 0) << second.output;
-  const std::string a = ReadFile(first_path), b = ReadFile(second_path);
-  ASSERT_FALSE(JsonArray(a, "path").empty()) << a;
-  EXPECT_EQ(JsonArray(a, "path"), JsonArray(b, "path"));
-  EXPECT_EQ(JsonArray(a, "revisit_path"), JsonArray(b, "revisit_path"));
+  nlohmann::json a = testing::ParseJson(ReadFile(first_path));
+  nlohmann::json b = testing::ParseJson(ReadFile(second_path));
+  ASSERT_FALSE(testing::JsonAt(a, "/path").empty()) << a;
   // Everything but the timings agrees.
-  EXPECT_EQ(a.substr(0, a.find("\"total_seconds\"")), b.substr(0, b.find("\"total_seconds\"")));
+  for (nlohmann::json* plan : {&a, &b}) {
+    (*plan)["stats"].erase("total_seconds");
+    (*plan)["stats"].erase("seconds_to_best");
+  }
+  EXPECT_EQ(a, b);
 }
 
 TEST_F(OasisPlanTest, TimeBudgetEndsTheEventAfterOptimizing) {
@@ -166,8 +159,7 @@ TEST_F(OasisPlanTest, TimeBudgetEndsTheEventAfterOptimizing) {
               " --budget_ms=300 --max_revisit_distance=12 --optimize --json=" + json_path);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("optimized: CONVERGENCE"), std::string::npos) << run.output;
-  EXPECT_NE(ReadFile(json_path).find("\"status\": \"timeout\""), std::string::npos)
-      << ReadFile(json_path);
+  EXPECT_EQ(testing::JsonAt(testing::ParseJson(ReadFile(json_path)), "/status"), "timeout");
 }
 
 TEST_F(OasisPlanTest, RefusesABadSaliencyFileNamingTheLine) {

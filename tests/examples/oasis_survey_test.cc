@@ -58,16 +58,17 @@ TEST(OasisSurveyTest, CompareWritesEveryStrategysMedians) {
   const ProgramRun run = testing::RunProgram(
       "oasis_compare", "--scenario_file=" + file + " --seeds=1,2 --jobs=2 --iterations=4 --out=" + out);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const std::string json = testing::ReadFile(out + "/compare.json");
+  const nlohmann::json json = testing::ParseJson(testing::ReadFile(out + "/compare.json"));
   // --iterations overrides the file's 3; its budget_ms = 0 stays.
-  EXPECT_NE(json.find("\"iterations\": 4, \"budget_ms\": 0"), std::string::npos) << json.substr(0, 400);
+  EXPECT_EQ(testing::JsonNumber(json, "/iterations"), 4.0);
+  EXPECT_EQ(testing::JsonNumber(json, "/budget_ms"), 0.0);
   EXPECT_NE(run.output.find("at most 4 iterations, no time cap"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("wall s"), std::string::npos) << run.output;
-  for (const char* strategy : {"\"open-loop\"", "\"det\"", "\"pdn\"", "\"proposed\""}) {
-    EXPECT_NE(json.find(strategy), std::string::npos) << strategy;
+  for (const std::string strategy : {"open-loop", "det", "pdn", "proposed"}) {
+    SCOPED_TRACE(strategy);
+    EXPECT_TRUE(testing::JsonAt(json, "/strategies/" + strategy + "/median").is_object());
+    EXPECT_EQ(testing::JsonAt(json, "/strategies/" + strategy + "/runs").size(), 2u);
   }
-  EXPECT_NE(json.find("\"median\""), std::string::npos);
-  EXPECT_NE(json.find("\"runs\""), std::string::npos);
   EXPECT_TRUE(testing::FileExists(out + "/uncertainty_comparison.png"));
   EXPECT_TRUE(testing::FileExists(out + "/proposed-seed2/summary.json"));
   EXPECT_NE(run.output.find("proposed"), std::string::npos) << run.output;
@@ -99,10 +100,10 @@ TEST(OasisSurveyTest, CompareWithRenderedImageryWritesTheTextureAndImageCosts) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(testing::FileExists(out + "/texture.png"));
   EXPECT_NE(run.output.find("rendered imagery, all seeds"), std::string::npos) << run.output;
-  const std::string summary = testing::ReadFile(out + "/det-seed1/summary.json");
-  EXPECT_NE(summary.find("\"mode\": \"rendered\""), std::string::npos) << summary;
-  EXPECT_EQ(summary.find("\"loop_closures\": 0,"), std::string::npos) << summary;  // the images did register
-  EXPECT_EQ(summary.find("\"registrations\": 0,"), std::string::npos) << summary;
+  const nlohmann::json summary = testing::ParseJson(testing::ReadFile(out + "/det-seed1/summary.json"));
+  EXPECT_EQ(testing::JsonAt(summary, "/imagery/mode"), "rendered");
+  EXPECT_GT(testing::JsonNumber(summary, "/loop_closures"), 0.0);  // the images did register
+  EXPECT_GT(testing::JsonNumber(summary, "/imagery/registrations"), 0.0);
 }
 
 }  // namespace

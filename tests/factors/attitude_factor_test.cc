@@ -7,7 +7,7 @@
 #include <memory>
 #include <random>
 
-#include "oasis/core/so3.h"
+#include "oasis/base/so3.h"
 #include "testing/numeric_jacobian.h"
 
 namespace oasis {

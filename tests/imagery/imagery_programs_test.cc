@@ -23,19 +23,19 @@ TEST(OasisRegisterTest, WritesTheHomographyAndTheEssentialMeasurement) {
   ProgramRun run = testing::RunProgram(
       "oasis_register", "--a=" + graf1 + " --b=" + graf3 + " --model=homography --json=" + homography);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  std::string json = testing::ReadFile(homography);
-  EXPECT_NE(json.find("\"success\": true"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"homography\": ["), std::string::npos) << json;
+  nlohmann::json json = testing::ParseJson(testing::ReadFile(homography));
+  EXPECT_EQ(testing::JsonAt(json, "/success"), true);
+  EXPECT_EQ(testing::JsonAt(json, "/homography").size(), 9u) << json;  // 3 × 3, row-major
 
   const std::string essential = testing::ScratchFile("imagery_programs_test_", "e.json");
   run = testing::RunProgram("oasis_register", "--a=" + leuven_a + " --b=" + leuven_b +
                                                   " --fx=651.446 --fy=653.735 --cx=376.275 "
                                                   "--cy=280.111 --model=essential --json=" + essential);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  json = testing::ReadFile(essential);
-  EXPECT_GE(testing::JsonNumber(json, "inliers"), 50.0) << json;
-  for (const char* key : {"azimuth", "elevation", "roll", "pitch", "yaw"}) {
-    EXPECT_TRUE(std::isfinite(testing::JsonNumber(json, key))) << key << " in " << json;
+  json = testing::ParseJson(testing::ReadFile(essential));
+  EXPECT_GE(testing::JsonNumber(json, "/inliers"), 50.0);
+  for (const char* key : {"/azimuth", "/elevation", "/roll", "/pitch", "/yaw"}) {
+    EXPECT_TRUE(std::isfinite(testing::JsonNumber(json, key))) << key;
   }
 }
 
@@ -62,11 +62,11 @@ TEST(OasisSaliencyTest, PrintsLocalAndGlobalSaliency) {
   const std::string out = testing::ScratchFile("imagery_programs_test_", "s.json");
   ProgramRun run = testing::RunProgram("oasis_saliency", "--image=" + aero1 + " --against=" + aero3 + " --json=" + out);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const std::string json = testing::ReadFile(out);
-  const double local = testing::JsonNumber(json, "local_saliency");
+  const nlohmann::json json = testing::ParseJson(testing::ReadFile(out));
+  const double local = testing::JsonNumber(json, "/local_saliency");
   EXPECT_GT(local, 0.0);
   EXPECT_LE(local, 1.0);
-  EXPECT_GT(testing::JsonNumber(json, "global_saliency"), 0.0);
+  EXPECT_GT(testing::JsonNumber(json, "/global_saliency"), 0.0);
   run = testing::RunProgram("oasis_saliency", "--image=/missing.jpg");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.output.find("/missing.jpg"), std::string::npos) << run.output;

@@ -9,7 +9,7 @@
 #include <memory>
 #include <utility>
 
-#include "oasis/core/number_text.h"
+#include "oasis/base/number_text.h"
 #include "oasis/planning/saliency_calibration.h"
 #include "testing/survey_fixture.h"
 

@@ -3,7 +3,7 @@
 #
 # CONFIG sets: COMPILER, WORK_DIR, HEADER_ROOTS (include folders whose every *.h is checked, globbed
 # now, so new headers are covered without re-running cmake), HEADERS (more headers, as included,
-# e.g. oasis/core/status.h), INCLUDE_DIRS (the only -I folders) and FORBIDDEN (folder names, e.g.
+# e.g. oasis/base/status.h), INCLUDE_DIRS (the only -I folders) and FORBIDDEN (folder names, e.g.
 # ceres: any included file under a folder of that name fails the check).
 #
 # Ceres, glog and CHOLMOD live under /usr/include, on the compiler's default path, so compiling

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "oasis/core/so3.h"
+#include "oasis/base/so3.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/imagery/image_saliency.h"
 #include "oasis/rendered_survey/survey_texture.h"

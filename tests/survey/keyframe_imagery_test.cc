@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "oasis/core/so3.h"
+#include "oasis/base/so3.h"
 
 namespace oasis::survey {
 namespace {

@@ -508,7 +508,7 @@ TEST(ScenarioFile, MissingFileIsNotFound) {
 }
 
 TEST(ScenarioFile, TheExampleFileParses) {
-  const std::string path = std::string(OASIS_SOURCE_DIR) + "/examples/survey/scenarios/example.scenario";
+  const std::string path = std::string(OASIS_SOURCE_DIR) + "/simulation/scenarios/example.scenario";
   const StatusOr<Scenario> read = ReadScenarioFile(path);
   ASSERT_TRUE(read.ok()) << read.status().ToString();
   EXPECT_EQ(read->name, "example-basin");

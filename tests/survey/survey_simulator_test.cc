@@ -188,16 +188,26 @@ TEST(SurveySimulatorTest, WritesTheSummaryTablesAndPictures) {
                            "trajectory_time.png", "uncertainty.png", "saliency.png"}) {
     EXPECT_TRUE(testing::FileExists(dir + "/" + file)) << file;
   }
-  const std::string summary = testing::ReadFile(dir + "/summary.json");
+  const nlohmann::json summary = testing::ParseJson(testing::ReadFile(dir + "/summary.json"));
   const SurveySummary expected = result.Summarize();
-  EXPECT_DOUBLE_EQ(testing::JsonNumber(summary, "path_length_m"), expected.path_length_m);
-  EXPECT_DOUBLE_EQ(testing::JsonNumber(summary, "exploration_max_uncertainty_fraction"),
-                   expected.exploration_max_uncertainty_fraction);
-  EXPECT_EQ(testing::JsonNumber(summary, "loop_closures"), expected.loop_closures);
-  for (const char* key : {"\"planning_events\"", "\"candidates_propagated\"", "\"seconds_to_best\"",
-                          "\"predicted_length_m\"", "\"actual_uncertainty\"", "\"revisits\"",
-                          "\"final_uncertainty_fraction\"", "\"exploration_mean_uncertainty_fraction\""}) {
-    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  EXPECT_EQ(testing::JsonNumber(summary, "/path_length_m"), expected.path_length_m);
+  EXPECT_EQ(testing::JsonNumber(summary, "/exploration_max_uncertainty_fraction"),
+            expected.exploration_max_uncertainty_fraction);
+  EXPECT_EQ(testing::JsonNumber(summary, "/exploration_mean_uncertainty_fraction"),
+            expected.exploration_mean_uncertainty_fraction);
+  EXPECT_EQ(testing::JsonNumber(summary, "/final_uncertainty_fraction"),
+            expected.final_uncertainty_fraction);
+  EXPECT_EQ(testing::JsonNumber(summary, "/loop_closures"), expected.loop_closures);
+  EXPECT_EQ(testing::JsonNumber(summary, "/revisits"), expected.revisits);
+  ASSERT_EQ(testing::JsonAt(summary, "/planning_events").size(), result.planning_events.size());
+  ASSERT_FALSE(result.planning_events.empty());
+  const PlanningEventRecord& first = result.planning_events.front();
+  EXPECT_EQ(testing::JsonNumber(summary, "/planning_events/0/candidates_propagated"),
+            first.candidates_propagated);
+  for (const char* key : {"/planning_events/0/seconds_to_best",
+                          "/planning_events/0/predicted_length_m",
+                          "/planning_events/0/actual_uncertainty"}) {
+    testing::JsonAt(summary, key);  // present (a number, or null when not known)
   }
   const std::string trajectory = testing::ReadFile(dir + "/trajectory.csv");
   EXPECT_EQ(static_cast<size_t>(std::count(trajectory.begin(), trajectory.end(), '\n')),

@@ -53,10 +53,31 @@ std::string WriteScratchFile(const std::string& prefix, const std::string& name,
   return path;
 }
 
-double JsonNumber(const std::string& json, const std::string& key) {
-  const size_t at = json.find("\"" + key + "\": ");
-  if (at == std::string::npos) return std::nan("");
-  return std::stod(json.substr(at + key.size() + 4));
+nlohmann::json ParseJson(const std::string& text) {
+  nlohmann::json json = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (json.is_discarded()) {
+    ADD_FAILURE() << "not JSON: " << text.substr(0, 400);
+    return nullptr;
+  }
+  return json;
+}
+
+nlohmann::json JsonAt(const nlohmann::json& json, const std::string& pointer) {
+  const nlohmann::json::json_pointer at(pointer);
+  if (!json.contains(at)) {
+    ADD_FAILURE() << "no " << pointer << " in " << json.dump().substr(0, 400);
+    return nullptr;
+  }
+  return json.at(at);
+}
+
+double JsonNumber(const nlohmann::json& json, const std::string& pointer) {
+  const nlohmann::json value = JsonAt(json, pointer);
+  if (!value.is_number()) {
+    if (!value.is_null()) ADD_FAILURE() << pointer << " is not a number: " << value.dump();
+    return std::nan("");
+  }
+  return value.get<double>();
 }
 
 }  // namespace oasis::testing

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace oasis::testing {
 
 struct ProgramRun {
@@ -22,7 +24,12 @@ std::string ScratchFile(const std::string& prefix, const std::string& name);
 // A scratch file with `contents`.
 std::string WriteScratchFile(const std::string& prefix, const std::string& name,
                              const std::string& contents);
-// The number after "key": in a JSON text (NaN if absent).
-double JsonNumber(const std::string& json, const std::string& key);
+// A JSON text, parsed; a text that is not JSON fails the test (and gives null).
+nlohmann::json ParseJson(const std::string& text);
+// The value at a JSON pointer ("/rows/0/max_rel_error"); an absent one fails the test, naming the
+// pointer (and gives null).
+nlohmann::json JsonAt(const nlohmann::json& json, const std::string& pointer);
+// The number there; absent or not a number fails the test (and gives NaN).
+double JsonNumber(const nlohmann::json& json, const std::string& pointer);
 
 }  // namespace oasis::testing

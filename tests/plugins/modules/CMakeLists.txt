@@ -47,15 +47,16 @@ function(oasis_add_header_check test)
 endfunction()
 
 get_target_property(eigen_include_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-set(oasis_include_dirs ${eigen_include_dirs}
+set(oasis_include_dirs ${eigen_include_dirs} ${PROJECT_SOURCE_DIR}/base/include
   ${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/factors/include
   ${PROJECT_SOURCE_DIR}/planning/include ${PROJECT_SOURCE_DIR}/plugins/include)
 
-# Every header of plugins/ and planning/, and the core headers a plugin sees.
+# Every header of plugins/, planning/, base/ and factors/, and the snapshot headers a plugin sees.
 oasis_add_header_check(PluginHeadersAreCeresFree
   HEADER_ROOTS ${PROJECT_SOURCE_DIR}/plugins/include ${PROJECT_SOURCE_DIR}/planning/include
+               ${PROJECT_SOURCE_DIR}/base/include ${PROJECT_SOURCE_DIR}/factors/include
   HEADERS oasis/core/information_snapshot.h oasis/core/snapshot_builder.h
-          oasis/core/covariance_recovery.h oasis/core/status.h oasis/core/pose3.h
+          oasis/core/covariance_recovery.h
   INCLUDE_DIRS ${oasis_include_dirs})
 
 # The check itself can fail: a header that reaches <ceres/version.h> through another header is

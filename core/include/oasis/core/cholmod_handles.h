@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

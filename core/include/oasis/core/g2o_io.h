@@ -26,9 +26,9 @@
 #include <string_view>
 #include <vector>
 
-#include "oasis/core/node_id.h"
-#include "oasis/core/pose3.h"
-#include "oasis/core/status.h"
+#include "oasis/base/node_id.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

@@ -4,7 +4,7 @@
 
 #include "oasis/core/g2o_io.h"
 #include "oasis/core/pose_graph.h"
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

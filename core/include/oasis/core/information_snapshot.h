@@ -22,9 +22,9 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
-#include "oasis/core/node_id.h"
-#include "oasis/core/pose3.h"
-#include "oasis/core/status.h"
+#include "oasis/base/node_id.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

@@ -19,7 +19,7 @@
 #include <string>
 
 #include "oasis/core/pose_graph.h"
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

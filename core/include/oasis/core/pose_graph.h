@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "oasis/core/information_snapshot.h"
-#include "oasis/core/node_id.h"
-#include "oasis/core/pose3.h"
+#include "oasis/base/node_id.h"
+#include "oasis/base/pose3.h"
 #include "oasis/core/solve_options.h"
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/factors/pose_factor.h"
 #include "oasis/factors/robust_loss.h"
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "oasis/core/pose3.h"
-#include "oasis/core/status.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

@@ -4,8 +4,8 @@
 //   r = z − z_measured ∈ R¹,   whitened √λ r,   ∂r/∂δ = [0 0 1 0 0 0]
 #pragma once
 
-#include "oasis/core/pose3.h"
-#include "oasis/core/status.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/status.h"
 #include "oasis/factors/pose_factor.h"
 
 namespace oasis {

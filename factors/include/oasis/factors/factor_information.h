@@ -6,7 +6,7 @@
 
 #include <array>
 
-#include "oasis/core/pose3.h"
+#include "oasis/base/pose3.h"
 #include "oasis/factors/pose_factor.h"
 
 namespace oasis {

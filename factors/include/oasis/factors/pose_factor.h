@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "oasis/core/pose3.h"
+#include "oasis/base/pose3.h"
 
 namespace oasis {
 

@@ -7,8 +7,8 @@
 // the inverse of the covariance Σ in T_true ≈ T_measured ⊞ ε, ε ~ N(0, Σ).
 #pragma once
 
-#include "oasis/core/pose3.h"
-#include "oasis/core/status.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/status.h"
 #include "oasis/factors/pose_factor.h"
 
 namespace oasis {

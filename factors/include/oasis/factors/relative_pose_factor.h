@@ -8,8 +8,8 @@
 // vector part, ≈ half the angle); the information is in this (translation, rotation) order.
 #pragma once
 
-#include "oasis/core/pose3.h"
-#include "oasis/core/status.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/status.h"
 #include "oasis/factors/pose_factor.h"
 
 namespace oasis {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

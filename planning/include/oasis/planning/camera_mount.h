@@ -7,8 +7,8 @@
 
 #include <string_view>
 
-#include "oasis/core/pose3.h"
-#include "oasis/core/status.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

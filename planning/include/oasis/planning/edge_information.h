@@ -25,8 +25,8 @@
 
 #include <Eigen/Core>
 
-#include "oasis/core/pose3.h"
-#include "oasis/core/status.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/status.h"
 #include "oasis/planning/link_proposal.h"
 #include "oasis/planning/planning_problem.h"
 

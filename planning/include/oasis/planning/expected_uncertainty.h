@@ -23,7 +23,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/planning/edge_information.h"
 #include "oasis/planning/horizon_utility.h"
 #include "oasis/planning/path_evaluator.h"

@@ -29,8 +29,8 @@
 #include <utility>
 #include <vector>
 
-#include "oasis/core/pose3.h"
-#include "oasis/core/status.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/status.h"
 #include "oasis/planning/edge_information.h"
 #include "oasis/planning/path_evaluator.h"
 #include "oasis/planning/planning_problem.h"

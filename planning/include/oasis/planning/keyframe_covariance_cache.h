@@ -14,7 +14,7 @@
 #include <Eigen/StdVector>
 
 #include "oasis/core/covariance_recovery.h"
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

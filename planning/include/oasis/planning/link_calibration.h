@@ -28,7 +28,7 @@
 
 #include <vector>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/planning/prior_level.h"
 
 namespace oasis {

@@ -34,7 +34,7 @@
 
 #include <Eigen/Core>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/planning/prior_level.h"
 
 namespace oasis {

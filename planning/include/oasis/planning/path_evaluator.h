@@ -16,8 +16,8 @@
 #include <Eigen/SparseCore>
 
 #include "oasis/core/information_snapshot.h"
-#include "oasis/core/node_id.h"
-#include "oasis/core/status.h"
+#include "oasis/base/node_id.h"
+#include "oasis/base/status.h"
 #include "oasis/planning/edge_information.h"
 
 namespace oasis {

@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-#include "oasis/core/pose3.h"
+#include "oasis/base/pose3.h"
 #include "oasis/planning/edge_information.h"
 
 namespace oasis {

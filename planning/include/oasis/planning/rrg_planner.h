@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "oasis/core/covariance_recovery.h"
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/planning/candidate_tree.h"
 #include "oasis/planning/expected_uncertainty.h"
 #include "oasis/planning/horizon_utility.h"

@@ -35,7 +35,7 @@
 
 #include <vector>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/planning/saliency_gp.h"
 
 namespace oasis {

@@ -53,7 +53,7 @@
 
 #include <Eigen/Core>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

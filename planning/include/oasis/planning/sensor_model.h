@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "oasis/core/pose3.h"
-#include "oasis/core/status.h"
+#include "oasis/base/pose3.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

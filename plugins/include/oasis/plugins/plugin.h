@@ -19,7 +19,7 @@
 #include <utility>
 
 #include "oasis/core/information_snapshot.h"
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/plugins/plugin_config.h"
 
 namespace oasis {

@@ -24,7 +24,7 @@
 
 #include <string>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/plugins/plugin_registry.h"
 
 namespace oasis {

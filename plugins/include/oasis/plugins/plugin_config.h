@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 
 namespace oasis {
 

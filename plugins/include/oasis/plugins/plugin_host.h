@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "oasis/core/information_snapshot.h"
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/plugins/plugin.h"
 #include "oasis/plugins/plugin_config.h"
 

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "oasis/core/status.h"
+#include "oasis/base/status.h"
 #include "oasis/plugins/plugin.h"
 
 namespace oasis {

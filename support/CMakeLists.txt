@@ -1,0 +1,24 @@
+# oasis::support — what the example programs and benchmarks share: list flags, JSON output, the
+# lawnmower pose graphs they generate (static, not installed).
+if(NOT TARGET oasis::core)
+  return()
+endif()
+find_package(nlohmann_json 3.9 REQUIRED)
+file(GLOB OASIS_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+add_library(oasis_support STATIC ${OASIS_SUPPORT_SOURCES})
+add_library(oasis::support ALIAS oasis_support)
+target_include_directories(oasis_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(oasis_support PUBLIC oasis::core nlohmann_json::nlohmann_json)
+target_compile_options(oasis_support PRIVATE -Wall -Wextra)
+
+# oasis::plot — the programs' pictures (PNG line plots, maps), drawn with OpenCV (static, not
+# installed, so the installed oasis package does not depend on OpenCV). The OpenCV modules are
+# global imported targets (cmake/OasisOpenCV.cmake), usable by the tests too.
+include(OasisOpenCV)
+oasis_find_opencv(MODULES core imgproc imgcodecs)
+file(GLOB OASIS_PLOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plot/src/*.cc)
+add_library(oasis_plot STATIC ${OASIS_PLOT_SOURCES})
+add_library(oasis::plot ALIAS oasis_plot)
+target_include_directories(oasis_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plot/include)
+target_link_libraries(oasis_plot PUBLIC oasis::core PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+target_compile_options(oasis_plot PRIVATE -Wall -Wextra)
