@@ -8,7 +8,8 @@ file(GLOB OASIS_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 add_library(oasis_support STATIC ${OASIS_SUPPORT_SOURCES})
 add_library(oasis::support ALIAS oasis_support)
 target_include_directories(oasis_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(oasis_support PUBLIC oasis::core nlohmann_json::nlohmann_json)
+target_link_libraries(oasis_support PUBLIC oasis::core nlohmann_json::nlohmann_json gflags
+  PRIVATE glog::glog)
 target_compile_options(oasis_support PRIVATE -Wall -Wextra)
 
 # oasis::plot — the programs' pictures (PNG line plots, maps), drawn with OpenCV (static, not

@@ -20,6 +20,7 @@
 #include "oasis/core/initialization.h"
 #include "oasis/support/flag_lists.h"
 #include "oasis/support/json_writer.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(data_dir, OASIS_SHARED_DATA_DIR "/posegraphs", "folder with the g2o datasets");
 DEFINE_string(datasets,
@@ -121,7 +122,8 @@ int Run() {
 }  // namespace oasis::benchmarks
 
 int main(int argc, char** argv) {
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv,
+                     "the backend on the public pose graphs against a plain Ceres formulation: "
+                     "bench_backend [--datasets=A,B] [--peer] [--json=OUT]");
   return oasis::benchmarks::Run();
 }

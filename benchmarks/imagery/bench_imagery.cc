@@ -33,6 +33,7 @@
 #include "oasis/rendered_survey/rendered_imagery.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(scenario, "", "built-in scenario (default basin-band)");
 DEFINE_int32(views, 200, "random views over the chart");
@@ -44,10 +45,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-int Fail(int code, const Status& status) {
-  std::fprintf(stderr, "bench_imagery: %s\n", status.ToString().c_str());
-  return code;
-}
 
 double Milliseconds(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -62,12 +59,12 @@ struct View {
 
 int Main() {
   auto scenario = survey::ChooseScenario(FLAGS_scenario, "", "basin-band");
-  if (!scenario.ok()) return Fail(1, scenario.status());
-  if (FLAGS_views < 2) return Fail(1, InvalidArgumentError("--views must be >= 2, got " + std::to_string(FLAGS_views)));
+  if (!scenario.ok()) return FailProgram(1, scenario.status());
+  if (FLAGS_views < 2) return FailProgram(1, InvalidArgumentError("--views must be >= 2, got " + std::to_string(FLAGS_views)));
   gflags::SetCommandLineOption("imagery", "rendered");
   cv::setNumThreads(1);  // OpenCV's own worker threads would share the timed work
   const auto choice = rendered_survey::ImageryFromFlags(&*scenario);
-  if (!choice.ok()) return Fail(1, choice.status());
+  if (!choice.ok()) return FailProgram(1, choice.status());
   const rendered_survey::SurveyRenderer& renderer = *choice->renderer;
   const survey::World world(*scenario);
   std::fprintf(stderr, "bench_imagery: %s, %s, %d views\n", scenario->name.c_str(), choice->description.c_str(),
@@ -94,12 +91,12 @@ int Main() {
     start = Clock::now();
     const auto saliency = vocabulary.Add(image);
     saliency_ms[view.salient].push_back(Milliseconds(start));
-    if (!saliency.ok()) return Fail(2, saliency.status());
+    if (!saliency.ok()) return FailProgram(2, saliency.status());
     s_l[view.salient].push_back(saliency->local);
     start = Clock::now();
     auto features = imagery::DetectFeatures(image, options.registration_features, /*subpixel=*/true);
     features_ms[view.salient].push_back(Milliseconds(start));
-    if (!features.ok()) return Fail(2, features.status());
+    if (!features.ok()) return FailProgram(2, features.status());
     view.features = *std::move(features);
     views.push_back(std::move(view));
     if ((k + 1) % 50 == 0) std::fprintf(stderr, "  rendered %d/%d views\n", k + 1, FLAGS_views);
@@ -146,7 +143,7 @@ int Main() {
       const auto registration =
           imagery::RegisterFeatures(views[a].features, views[b].features, renderer.intrinsics(), options.registration);
       const double ms = Milliseconds(start);
-      if (!registration.ok()) return Fail(2, registration.status());
+      if (!registration.ok()) return FailProgram(2, registration.status());
       const survey::KeyframeRegistration outcome =
           rendered_survey::ToKeyframeRegistration(*registration);
       const bool success = outcome.success;
@@ -163,7 +160,7 @@ int Main() {
       if (!success) continue;
       ++slot.registered;
       const auto truth = CameraRegistrationFactor::Predict(views[a].T_w_v, views[b].T_w_v, world.CameraExtrinsic());
-      if (!truth.ok()) return Fail(2, truth.status());
+      if (!truth.ok()) return FailProgram(2, truth.status());
       const survey::RegistrationError error = survey::CompareRegistrations(*truth, outcome.measurement);
       slot.bearing.push_back(error.bearing / kDegree);
       slot.rotation.push_back(error.rotation / kDegree);
@@ -195,7 +192,7 @@ int Main() {
               scenario->sensors.registration_sigma[0] / kDegree, scenario->sensors.registration_sigma[2] / kDegree);
   if (!FLAGS_json.empty()) {
     const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
-    if (!written.ok()) return Fail(2, written);
+    if (!written.ok()) return FailProgram(2, written);
   }
   return 0;
 }
@@ -204,8 +201,6 @@ int Main() {
 }  // namespace oasis::benchmarks
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("bench_imagery [--scenario=basin-band] [--texture=IMG] [--views=200] [--json=OUT]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv, "bench_imagery [--scenario=basin-band] [--texture=IMG] [--views=200] [--json=OUT]");
   return oasis::benchmarks::Main();
 }

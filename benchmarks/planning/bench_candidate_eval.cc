@@ -54,6 +54,7 @@
 #include "oasis/planning/rrg_planner.h"
 #include "oasis/planning/saliency_gp.h"
 #include "oasis/plugins/active_slam_settings.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(poses, "1000,5000,20000,100000", "comma-separated graph sizes (keyframes)");
 DEFINE_int32(candidates, 1000, "candidates per event; the fast evaluator evaluates all of them");
@@ -584,8 +585,6 @@ int Main() {
 }  // namespace oasis::benchmarks
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("bench_candidate_eval --poses=1000,5000 [--candidates=1000] [--json=F]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv, "bench_candidate_eval --poses=1000,5000 [--candidates=1000] [--json=F]");
   return oasis::benchmarks::Main();
 }

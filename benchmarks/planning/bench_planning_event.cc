@@ -25,6 +25,7 @@
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
 #include "oasis/survey/survey_simulator.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(scenario, "", "built-in scenario (default basin-band)");
 DEFINE_string(scenario_file, "", "a scenario file instead of --scenario");
@@ -41,19 +42,15 @@ namespace {
 
 using survey::PlanningEventRecord;
 
-int Fail(int code, const Status& status) {
-  std::fprintf(stderr, "bench_planning_event: %s\n", status.ToString().c_str());
-  return code;
-}
 
 int Main() {
   auto scenario = survey::ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
-  if (!scenario.ok()) return Fail(1, scenario.status());
+  if (!scenario.ok()) return FailProgram(1, scenario.status());
   if (FLAGS_budget_ms >= 0.0) scenario->active_slam.budget_ms = FLAGS_budget_ms;
   if (FLAGS_iterations >= 0) scenario->active_slam.iterations = FLAGS_iterations;
   if (FLAGS_warm_start >= 0) scenario->active_slam.warm_start = FLAGS_warm_start == 1;
   auto simulator = survey::SurveySimulator::Create(*scenario, survey::Strategy::kProposed, FLAGS_seed);
-  if (!simulator.ok()) return Fail(1, simulator.status());
+  if (!simulator.ok()) return FailProgram(1, simulator.status());
   std::fprintf(stderr, "%s, seed %u: budget %.0f ms, at most %d iterations per event\n",
                scenario->name.c_str(), FLAGS_seed, scenario->active_slam.budget_ms, scenario->active_slam.iterations);
   std::atomic<bool> done{false};
@@ -73,7 +70,7 @@ int Main() {
   });
   done = true;
   for (std::thread& thread : busy) thread.join();
-  if (!result.ok()) return Fail(2, result.status());
+  if (!result.ok()) return FailProgram(2, result.status());
 
   const std::vector<PlanningEventRecord>& events = result->planning_events;
   std::printf("%5s %8s %8s %11s %10s %6s %8s %8s %9s %8s %12s %12s\n", "event", "keyframe",
@@ -160,7 +157,7 @@ int Main() {
     }
     json.EndArray().EndObject();
     const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
-    if (!written.ok()) return Fail(1, written);
+    if (!written.ok()) return FailProgram(1, written);
   }
   return 0;
 }
@@ -169,8 +166,6 @@ int Main() {
 }  // namespace oasis::benchmarks
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("bench_planning_event --scenario=basin-band [--budget_ms=1000] [--json=F]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv, "bench_planning_event --scenario=basin-band [--budget_ms=1000] [--json=F]");
   return oasis::benchmarks::Main();
 }

@@ -34,6 +34,7 @@
 #include "oasis/support/json_writer.h"
 #include "oasis/support/lawnmower_graph.h"
 #include "oasis/survey/survey_output.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(graph, "", "a g2o file (default: a synthetic lawnmower survey)");
 DEFINE_int32(poses, 2000, "keyframes of the synthetic survey");
@@ -46,10 +47,6 @@ namespace {
 
 using survey::Median;
 
-int Fail(const Status& status) {
-  std::fprintf(stderr, "bench_stale_linearization: %s\n", status.ToString().c_str());
-  return 1;
-}
 
 struct EventError {
   int vertices = 0;
@@ -133,17 +130,17 @@ int Main() {
     LawnmowerGraphOptions options;
     options.num_poses = FLAGS_poses;
     auto generated = GenerateLawnmowerGraph(options);
-    if (!generated.ok()) return Fail(generated.status());
+    if (!generated.ok()) return FailProgram(generated.status());
     full = std::move(generated->graph);
     source = "lawnmower survey, " + std::to_string(FLAGS_poses) + " keyframes";
   } else {
     auto read = ReadG2oFile(FLAGS_graph);
-    if (!read.ok()) return Fail(read.status());
+    if (!read.ok()) return FailProgram(read.status());
     full = std::move(*read);
   }
   const int total = static_cast<int>(full.vertices.size());
   if (FLAGS_first < 2 || FLAGS_first > total || FLAGS_step < 1) {
-    return Fail(InvalidArgumentError("--first must be in [2, " + std::to_string(total) +
+    return FailProgram(InvalidArgumentError("--first must be in [2, " + std::to_string(total) +
                                      "] and --step >= 1, got " + std::to_string(FLAGS_first) +
                                      " and " + std::to_string(FLAGS_step)));
   }
@@ -153,7 +150,7 @@ int Main() {
   std::vector<EventError> events;
   for (int count = FLAGS_first; count <= total; count += FLAGS_step) {
     auto event = Event(full, count, &estimates);
-    if (!event.ok()) return Fail(event.status().WithContext(std::to_string(count) + " vertices"));
+    if (!event.ok()) return FailProgram(event.status().WithContext(std::to_string(count) + " vertices"));
     if (count > FLAGS_first) events.push_back(*event);  // the first event has nothing carried
     if (events.size() % 10 == 1 && count > FLAGS_first) {
       std::fprintf(stderr, "  %d of %d vertices\n", count, total);
@@ -196,7 +193,7 @@ int Main() {
         .Key("largest_marginal_relative_error").Double(largest(marginal_errors))
         .EndObject();
     const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
-    if (!written.ok()) return Fail(written);
+    if (!written.ok()) return FailProgram(written);
   }
   return 0;
 }
@@ -205,10 +202,8 @@ int Main() {
 }  // namespace oasis::benchmarks
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage(
+  oasis::InitProgram(&argc, &argv,
       "the error a factor carried between planning events would have: bench_stale_linearization "
       "[--graph=F.g2o] [--poses=2000] [--first=200] [--step=20] [--json=OUT]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
   return oasis::benchmarks::Main();
 }

@@ -24,6 +24,7 @@
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
 #include "oasis/survey/survey_simulator.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(scenario, "", "built-in scenario (default basin-band)");
 DEFINE_string(scenario_file, "", "a scenario file instead of --scenario");
@@ -37,10 +38,6 @@ namespace {
 
 using survey::SurveySummary;
 
-int Fail(int code, const Status& status) {
-  std::fprintf(stderr, "bench_false_registrations: %s\n", status.ToString().c_str());
-  return code;
-}
 
 struct Row {
   double rate = 0.0;
@@ -51,14 +48,14 @@ struct Row {
 
 int Main() {
   auto scenario = survey::ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
-  if (!scenario.ok()) return Fail(1, scenario.status());
+  if (!scenario.ok()) return FailProgram(1, scenario.status());
   const auto strategy = survey::ParseStrategy(FLAGS_strategy);
-  if (!strategy.ok()) return Fail(1, strategy.status().WithContext("--strategy"));
+  if (!strategy.ok()) return FailProgram(1, strategy.status().WithContext("--strategy"));
   const auto rates = ParseNumberListFlag(FLAGS_rates, "rates");
-  if (!rates.ok()) return Fail(1, rates.status());
+  if (!rates.ok()) return FailProgram(1, rates.status());
   const auto seeds = ParseSeedList(FLAGS_seeds, "seeds");
-  if (!seeds.ok()) return Fail(1, seeds.status());
-  if (seeds->empty()) return Fail(1, InvalidArgumentError("--seeds is empty"));
+  if (!seeds.ok()) return FailProgram(1, seeds.status());
+  if (seeds->empty()) return FailProgram(1, InvalidArgumentError("--seeds is empty"));
 
   std::vector<Row> rows;
   for (double rate : *rates) {
@@ -66,12 +63,12 @@ int Main() {
       survey::Scenario variant = *scenario;
       variant.false_registration_rate = rate;
       variant.screen_registrations = screened;
-      if (const Status valid = variant.Validate(); !valid.ok()) return Fail(1, valid);
+      if (const Status valid = variant.Validate(); !valid.ok()) return FailProgram(1, valid);
       std::vector<SurveySummary> summaries;
       int broken = 0;
       for (unsigned seed : *seeds) {
         auto simulator = survey::SurveySimulator::Create(variant, *strategy, seed);
-        if (!simulator.ok()) return Fail(1, simulator.status());
+        if (!simulator.ok()) return FailProgram(1, simulator.status());
         const auto result = (*simulator)->Run();
         if (!result.ok()) {  // the map broke so badly that SLAM could not go on
           std::fprintf(stderr, "  rate %.2f, screening %s, seed %u: broken: %s\n", rate,
@@ -114,7 +111,7 @@ int Main() {
     }
     json.EndArray().EndObject();
     const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
-    if (!written.ok()) return Fail(1, written);
+    if (!written.ok()) return FailProgram(1, written);
   }
   return 0;
 }
@@ -123,8 +120,6 @@ int Main() {
 }  // namespace oasis::benchmarks
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("bench_false_registrations [--scenario=basin-band] [--rates=0,0.05,0.1,0.2]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv, "bench_false_registrations [--scenario=basin-band] [--rates=0,0.05,0.1,0.2]");
   return oasis::benchmarks::Main();
 }

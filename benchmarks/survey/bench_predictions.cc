@@ -35,6 +35,7 @@
 #include "oasis/survey/survey_output.h"
 #include "oasis/survey/survey_pictures.h"
 #include "oasis/survey/survey_simulator.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(scenario, "", "built-in scenario (default basin-band)");
 DEFINE_string(scenario_file, "", "a scenario file instead of --scenario");
@@ -52,10 +53,6 @@ using survey::SurveyResult;
 // The bound issue 13 sets on every reliability bin of >= kReliabilityMinAttempts attempts.
 constexpr double kReliabilityTolerance = 0.10;
 
-int Fail(int code, const Status& status) {
-  std::fprintf(stderr, "bench_predictions: %s\n", status.ToString().c_str());
-  return code;
-}
 
 double Ratio(double a, int b) { return b > 0 ? a / b : std::nan(""); }
 
@@ -68,15 +65,15 @@ void PrintFigures(const std::string& label, const survey::PredictionErrors& f) {
 
 int Main() {
   auto scenario = survey::ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
-  if (!scenario.ok()) return Fail(1, scenario.status());
+  if (!scenario.ok()) return FailProgram(1, scenario.status());
   const auto seeds = ParseSeedList(FLAGS_seeds, "seeds");
-  if (!seeds.ok()) return Fail(1, seeds.status());
-  if (seeds->empty()) return Fail(1, InvalidArgumentError("--seeds is empty"));
+  if (!seeds.ok()) return FailProgram(1, seeds.status());
+  if (seeds->empty()) return FailProgram(1, InvalidArgumentError("--seeds is empty"));
   scenario->active_slam.iterations = FLAGS_iterations;
   scenario->active_slam.budget_ms = FLAGS_budget_ms;
-  if (const Status valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
+  if (const Status valid = scenario->Validate(); !valid.ok()) return FailProgram(1, valid);
   const auto imagery = rendered_survey::ImageryFromFlags(&*scenario);
-  if (!imagery.ok()) return Fail(1, imagery.status());
+  if (!imagery.ok()) return FailProgram(1, imagery.status());
 
   const int jobs = FLAGS_jobs > 0 ? FLAGS_jobs : std::max(1u, std::thread::hardware_concurrency());
   rendered_survey::ShareCoresWithParallelRuns(std::min<int>(jobs, static_cast<int>(seeds->size())));
@@ -101,7 +98,7 @@ int Main() {
 
   std::vector<const SurveyResult*> runs;
   for (size_t i = 0; i < results.size(); ++i) {
-    if (!results[i].ok()) return Fail(2, results[i].status().WithContext("seed " + std::to_string((*seeds)[i])));
+    if (!results[i].ok()) return FailProgram(2, results[i].status().WithContext("seed " + std::to_string((*seeds)[i])));
     runs.push_back(&*results[i]);
   }
   std::printf("%s (%s), proposed, %d iterations per event, budget %g ms\n", scenario->name.c_str(),
@@ -172,7 +169,7 @@ int Main() {
     json.Key("wall_seconds").Double(wall);
     json.EndObject();
     const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
-    if (!written.ok()) return Fail(1, written);
+    if (!written.ok()) return FailProgram(1, written);
   }
   return 0;
 }
@@ -181,8 +178,6 @@ int Main() {
 }  // namespace oasis::benchmarks
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("bench_predictions [--scenario=basin-band] [--seeds=1,2,3] [--iterations=40]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv, "bench_predictions [--scenario=basin-band] [--seeds=1,2,3] [--iterations=40]");
   return oasis::benchmarks::Main();
 }

@@ -35,6 +35,7 @@
 #include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_simulator.h"
+#include "oasis/support/program.h"
 #include "tradeoff_report.h"
 #include "tradeoff_sweep.h"
 
@@ -57,10 +58,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int Fail(int code, const Status& status) {
-  std::fprintf(stderr, "bench_tradeoff: %s\n", status.ToString().c_str());
-  return code;
-}
 
 double ThreadCpuSeconds() {
   timespec now{};
@@ -75,16 +72,16 @@ std::string RunFileName(const Shard& shard) {
 // The table, the JSON and the picture of a whole sweep.
 int Report(const SweepHeader& header, const std::vector<TradeoffRun>& runs, const std::string& out) {
   const auto points = SummarizePoints(header, runs);
-  if (!points.ok()) return Fail(1, points.status());
+  if (!points.ok()) return FailProgram(1, points.status());
   std::printf("%s: %zu points x %zu seeds, %d iterations per event, budget %g ms, %s\n", header.scenario.c_str(),
               points->size(), header.seeds.size(), header.iterations, header.budget_ms, header.imagery.c_str());
   std::printf("%s", TradeoffTable(*points).c_str());
   const std::string json_path = FLAGS_json.empty() ? (fs::path(out) / "tradeoff.json").string() : FLAGS_json;
   if (const Status written = WriteFileAtomically(json_path, TradeoffJson(header, *points)); !written.ok()) {
-    return Fail(1, written);
+    return FailProgram(1, written);
   }
   const std::string picture = (fs::path(out) / "tradeoff.png").string();
-  if (const Status drawn = WriteTradeoffPicture(header, *points, picture); !drawn.ok()) return Fail(1, drawn);
+  if (const Status drawn = WriteTradeoffPicture(header, *points, picture); !drawn.ok()) return FailProgram(1, drawn);
   std::printf("wrote %s and %s\n", json_path.c_str(), picture.c_str());
   return 0;
 }
@@ -94,7 +91,7 @@ int Merge(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::error_code error;
     if (!fs::is_directory(argv[i], error)) {
-      return Fail(1, InvalidArgumentError(std::string("--merge: '") + argv[i] + "' is not a directory"));
+      return FailProgram(1, InvalidArgumentError(std::string("--merge: '") + argv[i] + "' is not a directory"));
     }
     for (const fs::directory_entry& entry : fs::directory_iterator(argv[i], error)) {
       const std::string name = entry.path().filename().string();
@@ -104,7 +101,7 @@ int Merge(int argc, char** argv) {
   std::sort(files.begin(), files.end());
   SweepHeader header;
   std::vector<TradeoffRun> runs;
-  if (const Status merged = MergeRunFiles(files, &header, &runs); !merged.ok()) return Fail(1, merged);
+  if (const Status merged = MergeRunFiles(files, &header, &runs); !merged.ok()) return FailProgram(1, merged);
   const std::string out = FLAGS_out.empty() ? argv[1] : FLAGS_out;
   std::error_code error;
   fs::create_directories(out, error);
@@ -114,43 +111,43 @@ int Merge(int argc, char** argv) {
 
 int Main(int argc, char** argv) {
   if (FLAGS_merge) {
-    if (argc < 2) return Fail(1, InvalidArgumentError("--merge: give the shards' directories after the flags"));
+    if (argc < 2) return FailProgram(1, InvalidArgumentError("--merge: give the shards' directories after the flags"));
     return Merge(argc, argv);
   }
-  if (argc > 1) return Fail(1, InvalidArgumentError(std::string("unexpected argument '") + argv[1] + "'"));
-  if (FLAGS_out.empty()) return Fail(1, InvalidArgumentError("--out=DIR is required"));
+  if (argc > 1) return FailProgram(1, InvalidArgumentError(std::string("unexpected argument '") + argv[1] + "'"));
+  if (FLAGS_out.empty()) return FailProgram(1, InvalidArgumentError("--out=DIR is required"));
   auto scenario = survey::ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
-  if (!scenario.ok()) return Fail(1, scenario.status());
+  if (!scenario.ok()) return FailProgram(1, scenario.status());
   const auto seeds = ParseSeedList(FLAGS_seeds, "seeds");
-  if (!seeds.ok()) return Fail(1, seeds.status());
-  if (seeds->empty()) return Fail(1, InvalidArgumentError("--seeds is empty"));
+  if (!seeds.ok()) return FailProgram(1, seeds.status());
+  if (seeds->empty()) return FailProgram(1, InvalidArgumentError("--seeds is empty"));
   SweepLists lists;
   const auto alphas = ParseNumberListFlag(FLAGS_alphas, "alphas");
-  if (!alphas.ok()) return Fail(1, alphas.status());
+  if (!alphas.ok()) return FailProgram(1, alphas.status());
   lists.alphas = *alphas;
   const auto triggers = ParseNumberListFlag(FLAGS_pdn_triggers, "pdn_triggers");
-  if (!triggers.ok()) return Fail(1, triggers.status());
+  if (!triggers.ok()) return FailProgram(1, triggers.status());
   lists.pdn_triggers = *triggers;
   const auto periods = ParseNumberListFlag(FLAGS_det_every, "det_every");
-  if (!periods.ok()) return Fail(1, periods.status());
+  if (!periods.ok()) return FailProgram(1, periods.status());
   for (double period : *periods) {
     if (period != static_cast<int>(period)) {
-      return Fail(1, InvalidArgumentError("--det_every: " + std::to_string(period) + " is not an integer"));
+      return FailProgram(1, InvalidArgumentError("--det_every: " + std::to_string(period) + " is not an integer"));
     }
     lists.det_every.push_back(static_cast<int>(period));
   }
   const auto shard = ParseShard(FLAGS_shard);
-  if (!shard.ok()) return Fail(1, shard.status());
+  if (!shard.ok()) return FailProgram(1, shard.status());
   scenario->active_slam.iterations = FLAGS_iterations;
   scenario->active_slam.budget_ms = FLAGS_budget_ms;
-  if (const Status valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
+  if (const Status valid = scenario->Validate(); !valid.ok()) return FailProgram(1, valid);
   const auto imagery = rendered_survey::ImageryFromFlags(&*scenario);
-  if (!imagery.ok()) return Fail(1, imagery.status());
+  if (!imagery.ok()) return FailProgram(1, imagery.status());
   const auto points = SweepPoints(*scenario, lists);
-  if (!points.ok()) return Fail(1, points.status());
+  if (!points.ok()) return FailProgram(1, points.status());
   std::error_code error;
   fs::create_directories(FLAGS_out, error);
-  if (error) return Fail(1, InvalidArgumentError("--out: cannot create '" + FLAGS_out + "': " + error.message()));
+  if (error) return FailProgram(1, InvalidArgumentError("--out: cannot create '" + FLAGS_out + "': " + error.message()));
 
   SweepHeader header;
   header.scenario = scenario->name;
@@ -215,13 +212,13 @@ int Main(int argc, char** argv) {
   for (std::thread& thread : threads) thread.join();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const Status& failure : failures) {
-    if (!failure.ok()) return Fail(2, failure);
+    if (!failure.ok()) return FailProgram(2, failure);
   }
   double cpu = 0.0;
   for (const TradeoffRun& run : runs) cpu += run.cpu_seconds;
   const std::string run_file = (fs::path(FLAGS_out) / RunFileName(*shard)).string();
   if (const Status written = WriteFileAtomically(run_file, RunFileText(header, runs)); !written.ok()) {
-    return Fail(1, written);
+    return FailProgram(1, written);
   }
   std::printf("shard %d/%d: %zu runs, %.1f s CPU, %.1f s wall on %d threads; wrote %s\n", shard->index, shard->count,
               runs.size(), cpu, wall, jobs, run_file.c_str());
@@ -236,10 +233,8 @@ int Main(int argc, char** argv) {
 }  // namespace oasis::benchmarks
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage(
+  oasis::InitProgram(&argc, &argv,
       "bench_tradeoff --scenario=NAME --out=DIR [--seeds=1,2,3] [--alphas=...] [--pdn_triggers=...] "
       "[--det_every=...] [--shard=K/N]\n  bench_tradeoff --merge DIR...");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
   return oasis::benchmarks::Main(argc, argv);
 }

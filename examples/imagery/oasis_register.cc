@@ -19,6 +19,7 @@
 #include "oasis/support/json_writer.h"
 #include "oasis/imagery/image_saliency.h"
 #include "oasis/imagery/two_view_registration.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(a, "", "first image");
 DEFINE_string(b, "", "second image");
@@ -31,25 +32,19 @@ DEFINE_string(json, "", "write the result here");
 
 namespace {
 
-int Fail(const oasis::Status& status) {
-  std::fprintf(stderr, "oasis_register: %s\n", status.ToString().c_str());
-  return 1;
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("oasis_register --a=IMG --b=IMG --model=essential|homography [--json=OUT]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv, "oasis_register --a=IMG --b=IMG --model=essential|homography [--json=OUT]");
   using namespace oasis::imagery;
-  if (FLAGS_a.empty() || FLAGS_b.empty()) return Fail(oasis::InvalidArgumentError("--a and --b are required"));
+  if (FLAGS_a.empty() || FLAGS_b.empty()) return FailProgram(oasis::InvalidArgumentError("--a and --b are required"));
   const auto model = ParseRegistrationModel(FLAGS_model);
-  if (!model.ok()) return Fail(model.status().WithContext("--model"));
+  if (!model.ok()) return FailProgram(model.status().WithContext("--model"));
   const auto a = ReadGrayImage(FLAGS_a);
-  if (!a.ok()) return Fail(a.status());
+  if (!a.ok()) return FailProgram(a.status());
   const auto b = ReadGrayImage(FLAGS_b);
-  if (!b.ok()) return Fail(b.status());
+  if (!b.ok()) return FailProgram(b.status());
   CameraIntrinsics intrinsics = CameraIntrinsics::Guess(a->cols, a->rows);
   if (FLAGS_fx != 0.0) intrinsics.fx = FLAGS_fx;
   if (FLAGS_fy != 0.0) intrinsics.fy = FLAGS_fy;
@@ -59,7 +54,7 @@ int main(int argc, char** argv) {
   options.model = *model;
   if (options.model == RegistrationModel::kHomography) options.ransac_pixels = 3.0;
   const auto result = RegisterImages(*a, *b, intrinsics, options);
-  if (!result.ok()) return Fail(result.status());
+  if (!result.ok()) return FailProgram(result.status());
 
   oasis::JsonWriter json;
   json.BeginObject().Key("model").String(ToString(options.model)).Key("success").Bool(result->success)
@@ -90,7 +85,7 @@ int main(int argc, char** argv) {
   json.EndObject();
   if (!FLAGS_json.empty()) {
     const oasis::Status written = oasis::WriteFileAtomically(FLAGS_json, json.str() + "\n");
-    if (!written.ok()) return Fail(written);
+    if (!written.ok()) return FailProgram(written);
   }
   return 0;
 }

@@ -13,6 +13,7 @@
 #include "oasis/support/flag_lists.h"
 #include "oasis/support/json_writer.h"
 #include "oasis/imagery/image_saliency.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(image, "", "the image");
 DEFINE_string(against, "", "comma-separated images added to the vocabulary before it");
@@ -20,32 +21,26 @@ DEFINE_string(json, "", "write the result here");
 
 namespace {
 
-int Fail(const oasis::Status& status) {
-  std::fprintf(stderr, "oasis_saliency: %s\n", status.ToString().c_str());
-  return 1;
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("oasis_saliency --image=IMG [--against=A,B] [--json=OUT]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv, "oasis_saliency --image=IMG [--against=A,B] [--json=OUT]");
   using namespace oasis::imagery;
-  if (FLAGS_image.empty()) return Fail(oasis::InvalidArgumentError("--image is required"));
+  if (FLAGS_image.empty()) return FailProgram(oasis::InvalidArgumentError("--image is required"));
   SaliencyVocabulary vocabulary;
   int others = 0;
   for (const std::string& path : oasis::SplitCommaList(FLAGS_against)) {
     const auto image = ReadGrayImage(path);
-    if (!image.ok()) return Fail(image.status().WithContext("--against"));
+    if (!image.ok()) return FailProgram(image.status().WithContext("--against"));
     const auto added = vocabulary.Add(*image);
-    if (!added.ok()) return Fail(added.status().WithContext(path));
+    if (!added.ok()) return FailProgram(added.status().WithContext(path));
     ++others;
   }
   const auto image = ReadGrayImage(FLAGS_image);
-  if (!image.ok()) return Fail(image.status());
+  if (!image.ok()) return FailProgram(image.status());
   const auto saliency = vocabulary.Add(*image);
-  if (!saliency.ok()) return Fail(saliency.status().WithContext(FLAGS_image));
+  if (!saliency.ok()) return FailProgram(saliency.status().WithContext(FLAGS_image));
   std::printf("S_L %.4f  S_G %.4f  (%d features, %d words, against %d images)\n", saliency->local,
               saliency->global, saliency->features, saliency->words_in_vocabulary, others);
   if (!FLAGS_json.empty()) {
@@ -54,7 +49,7 @@ int main(int argc, char** argv) {
         .Key("global_saliency").Double(saliency->global).Key("features").Int(saliency->features)
         .Key("words").Int(saliency->words_in_vocabulary).Key("against").Int(others).EndObject();
     const oasis::Status written = oasis::WriteFileAtomically(FLAGS_json, json.str() + "\n");
-    if (!written.ok()) return Fail(written);
+    if (!written.ok()) return FailProgram(written);
   }
   return 0;
 }

@@ -10,6 +10,7 @@
 #include "oasis/core/g2o_io.h"
 #include "oasis/core/tum_io.h"
 #include "oasis/support/lawnmower_graph.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(output, "", "write the pose graph here (g2o); required");
 DEFINE_string(ground_truth, "", "write the true trajectory here (TUM)");
@@ -20,9 +21,7 @@ DEFINE_double(odometry_sigma_rotation, 0.005, "odometry noise per keyframe, radi
 DEFINE_int32(seed, 1, "random seed");
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("write a synthetic lawnmower survey pose graph: --output=F.g2o");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv, "write a synthetic lawnmower survey pose graph: --output=F.g2o");
   if (FLAGS_output.empty()) {
     std::fprintf(stderr, "oasis_generate_graph: --output is required\n");
     return 1;

@@ -21,6 +21,7 @@
 #include "oasis/core/pose_graph.h"
 #include "oasis/core/tum_io.h"
 #include "oasis/support/json_writer.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(input, "", "g2o file to optimize (VERTEX_SE3:QUAT, EDGE_SE3:QUAT, FIX)");
 DEFINE_string(output, "", "write the optimized graph here (g2o)");
@@ -47,10 +48,6 @@ namespace {
 constexpr int kExitBadInput = 1;
 constexpr int kExitSolverFailure = 2;
 
-int Fail(int code, const Status& status) {
-  std::fprintf(stderr, "oasis_optimize: %s\n", status.message().c_str());
-  return code;
-}
 
 std::string SummaryJson(const SolveSummary& summary, InitializationMethod init,
                         double init_seconds, double total_seconds, double initial_rmse,
@@ -96,11 +93,11 @@ std::vector<std::pair<double, Pose3>> Trajectory(const PoseGraph& graph) {
 
 int Run() {
   const auto start = std::chrono::steady_clock::now();
-  if (FLAGS_input.empty()) return Fail(kExitBadInput, InvalidArgumentError("--input is required"));
+  if (FLAGS_input.empty()) return FailProgram(kExitBadInput, InvalidArgumentError("--input is required"));
   auto policy = ParseInformationPolicy(FLAGS_information);
-  if (!policy.ok()) return Fail(kExitBadInput, policy.status().WithContext("--information"));
+  if (!policy.ok()) return FailProgram(kExitBadInput, policy.status().WithContext("--information"));
   auto init = ParseInitializationMethod(FLAGS_init);
-  if (!init.ok()) return Fail(kExitBadInput, init.status().WithContext("--init"));
+  if (!init.ok()) return FailProgram(kExitBadInput, init.status().WithContext("--init"));
   SolveOptions options;
   options.max_iterations = FLAGS_max_iterations;
   options.num_threads = FLAGS_threads;
@@ -108,29 +105,29 @@ int Run() {
   if (FLAGS_trust_region == "dogleg") {
     options.trust_region = SolveOptions::TrustRegion::kDogleg;
   } else if (FLAGS_trust_region != "lm") {
-    return Fail(kExitBadInput, InvalidArgumentError("--trust_region must be lm or dogleg, got '" +
+    return FailProgram(kExitBadInput, InvalidArgumentError("--trust_region must be lm or dogleg, got '" +
                                                     FLAGS_trust_region + "'"));
   }
-  if (Status valid = options.Validate(); !valid.ok()) return Fail(kExitBadInput, valid);
+  if (Status valid = options.Validate(); !valid.ok()) return FailProgram(kExitBadInput, valid);
 
   G2oReadOptions read_options;
   read_options.information = *policy;
   G2oReadReport report;
   auto g2o = ReadG2oFile(FLAGS_input, read_options, &report);
-  if (!g2o.ok()) return Fail(kExitBadInput, g2o.status());
+  if (!g2o.ok()) return FailProgram(kExitBadInput, g2o.status());
   if (report.repaired_information > 0) {
     std::fprintf(stderr, "oasis_optimize: repaired %d information matrices (first at line %d)\n",
                  report.repaired_information, report.repaired_lines.front());
   }
   auto graph = PoseGraphFromG2o(*g2o);
-  if (!graph.ok()) return Fail(kExitBadInput, graph.status().WithContext(FLAGS_input));
+  if (!graph.ok()) return FailProgram(kExitBadInput, graph.status().WithContext(FLAGS_input));
 
   std::vector<std::pair<double, Pose3>> truth;
   if (!FLAGS_ground_truth.empty()) {
     auto read = ReadTumTrajectoryFile(FLAGS_ground_truth);
-    if (!read.ok()) return Fail(kExitBadInput, read.status());
+    if (!read.ok()) return FailProgram(kExitBadInput, read.status());
     if (static_cast<int>(read->size()) != graph->num_nodes()) {
-      return Fail(kExitBadInput, InvalidArgumentError(
+      return FailProgram(kExitBadInput, InvalidArgumentError(
                                      "--ground_truth has " + std::to_string(read->size()) +
                                      " poses for " + std::to_string(graph->num_nodes()) + " vertices"));
     }
@@ -141,24 +138,24 @@ int Run() {
 
   const auto init_start = std::chrono::steady_clock::now();
   auto initialized = Initialize(*init, &graph.value());
-  if (!initialized.ok()) return Fail(kExitSolverFailure, initialized.status());
+  if (!initialized.ok()) return FailProgram(kExitSolverFailure, initialized.status());
   const double init_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - init_start).count();
 
   auto summary = graph->Optimize(options);
-  if (!summary.ok()) return Fail(kExitBadInput, summary.status());
+  if (!summary.ok()) return FailProgram(kExitBadInput, summary.status());
   if (!summary->usable) {
-    return Fail(kExitSolverFailure,
+    return FailProgram(kExitSolverFailure,
                 NumericalFailureError("solver failed: " + summary->solver_report));
   }
   if (FLAGS_report) std::fprintf(stderr, "%s\n", summary->solver_report.c_str());
   if (!FLAGS_output.empty()) {
     const Status written = WriteG2oFile(FLAGS_output, PoseGraphToG2o(*graph));
-    if (!written.ok()) return Fail(kExitBadInput, written);
+    if (!written.ok()) return FailProgram(kExitBadInput, written);
   }
   if (!FLAGS_tum.empty()) {
     const Status written = WriteTumTrajectoryFile(FLAGS_tum, Trajectory(*graph));
-    if (!written.ok()) return Fail(kExitBadInput, written);
+    if (!written.ok()) return FailProgram(kExitBadInput, written);
   }
   const double total_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -176,7 +173,7 @@ int Run() {
     const Status written = WriteFileAtomically(
         FLAGS_json,
         SummaryJson(*summary, *init, init_seconds, total_seconds, initial_rmse, final_rmse));
-    if (!written.ok()) return Fail(kExitBadInput, written);
+    if (!written.ok()) return FailProgram(kExitBadInput, written);
   }
   return 0;
 }
@@ -185,10 +182,8 @@ int Run() {
 }  // namespace oasis
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage(
+  oasis::InitProgram(&argc, &argv,
       "optimize a 3-D g2o pose graph: oasis_optimize --input=F.g2o [--output=O.g2o] "
       "[--tum=T.txt] [--json=S.json]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
   return oasis::Run();
 }

@@ -31,6 +31,7 @@
 #include "oasis/support/json_writer.h"
 #include "oasis/planning/path_evaluator.h"
 #include "oasis/plugins/active_slam_plugin.h"
+#include "oasis/support/program.h"
 #include "plan_inputs.h"
 #include "settings_flags.h"
 
@@ -63,10 +64,6 @@ const std::map<std::string, std::string>& ProgramDefaults() {
   return defaults;
 }
 
-int Fail(int code, const Status& status) {
-  std::fprintf(stderr, "oasis_plan: %s\n", status.message().c_str());
-  return code;
-}
 
 // Errors in what the user gave (files, flags) are bad input; the rest is a planning failure.
 int ExitCodeOf(const Status& status) {
@@ -162,42 +159,42 @@ std::string PlanJson(const PlanResult& result, NodeId current, double current_un
 
 int Run() {
   auto settings_or = SettingsFromFlags();
-  if (!settings_or.ok()) return Fail(kExitBadInput, settings_or.status());
+  if (!settings_or.ok()) return FailProgram(kExitBadInput, settings_or.status());
   Settings settings = std::move(settings_or).value();
 
   // The graph, the current node and the input files.
   auto g2o = ReadG2oFile(FLAGS_graph);
-  if (!g2o.ok()) return Fail(kExitBadInput, g2o.status());
+  if (!g2o.ok()) return FailProgram(kExitBadInput, g2o.status());
   if (g2o->vertices.empty()) {
-    return Fail(kExitBadInput, InvalidArgumentError(FLAGS_graph + ": the graph has no vertex"));
+    return FailProgram(kExitBadInput, InvalidArgumentError(FLAGS_graph + ": the graph has no vertex"));
   }
   auto graph_or = PoseGraphFromG2o(*g2o);
-  if (!graph_or.ok()) return Fail(kExitBadInput, graph_or.status().WithContext(FLAGS_graph));
+  if (!graph_or.ok()) return FailProgram(kExitBadInput, graph_or.status().WithContext(FLAGS_graph));
   PoseGraph graph = std::move(graph_or).value();
   NodeId current = g2o->vertices.back().id;
   if (!FLAGS_current.empty()) {
     const std::optional<NodeId> id = plan::ParseNodeId(FLAGS_current);
     if (!id.has_value()) {
-      return Fail(kExitBadInput, FlagError("current", "must be a vertex id, got '" +
+      return FailProgram(kExitBadInput, FlagError("current", "must be a vertex id, got '" +
                                                           FLAGS_current + "'"));
     }
     if (!graph.HasNode(*id)) {
-      return Fail(kExitBadInput, FlagError("current", ": node " + std::to_string(*id) +
+      return FailProgram(kExitBadInput, FlagError("current", ": node " + std::to_string(*id) +
                                                           " is not a vertex of " + FLAGS_graph));
     }
     current = *id;
   }
   std::unordered_set<NodeId> known_nodes(graph.node_ids().begin(), graph.node_ids().end());
   auto saliency = plan::ReadSaliencyFile(FLAGS_saliency, known_nodes);
-  if (!saliency.ok()) return Fail(kExitBadInput, saliency.status());
+  if (!saliency.ok()) return FailProgram(kExitBadInput, saliency.status());
   auto lookahead_points = plan::ReadLookaheadFile(FLAGS_lookahead);
-  if (!lookahead_points.ok()) return Fail(kExitBadInput, lookahead_points.status());
+  if (!lookahead_points.ok()) return FailProgram(kExitBadInput, lookahead_points.status());
 
   if (FLAGS_optimize) {
     auto summary = graph.Optimize(SolveOptions{});
-    if (!summary.ok()) return Fail(ExitCodeOf(summary.status()), summary.status());
+    if (!summary.ok()) return FailProgram(ExitCodeOf(summary.status()), summary.status());
     if (!summary->usable) {
-      return Fail(kExitPlanningFailure,
+      return FailProgram(kExitPlanningFailure,
                   NumericalFailureError("--optimize: the solver failed: " + summary->ToString()));
     }
     std::printf("optimized: %s\n", summary->ToString().c_str());
@@ -208,31 +205,31 @@ int Run() {
     NodeMetadata metadata = *graph.Metadata(value.node);
     metadata.local_saliency = value.saliency;
     const Status set = graph.SetMetadata(value.node, metadata);
-    if (!set.ok()) return Fail(kExitPlanningFailure, set);
+    if (!set.ok()) return FailProgram(kExitPlanningFailure, set);
   }
   auto snapshot = graph.TakeSnapshot();
-  if (!snapshot.ok()) return Fail(ExitCodeOf(snapshot.status()), snapshot.status());
+  if (!snapshot.ok()) return FailProgram(ExitCodeOf(snapshot.status()), snapshot.status());
   const Pose3 current_pose = *graph.Estimate(current);
   auto lookahead = plan::LookaheadPoses(*lookahead_points, current_pose);
-  if (!lookahead.ok()) return Fail(kExitBadInput, lookahead.status().WithContext(FLAGS_lookahead));
+  if (!lookahead.ok()) return FailProgram(kExitBadInput, lookahead.status().WithContext(FLAGS_lookahead));
 
   // U of the current pose (and the automatic threshold).
   if ((*snapshot)->is_fixed(*(*snapshot)->IndexOf(current))) {
-    return Fail(kExitBadInput,
+    return FailProgram(kExitBadInput,
                 FlagError("current", ": node " + std::to_string(current) +
                                          " is fixed (the gauge): its covariance is zero; plan "
                                          "from a node that moves"));
   }
   auto covariance = CovarianceRecovery::Create(*snapshot);
   if (!covariance.ok()) {
-    return Fail(kExitPlanningFailure, covariance.status().WithContext("the graph's covariance"));
+    return FailProgram(kExitPlanningFailure, covariance.status().WithContext("the graph's covariance"));
   }
   auto marginal = covariance->Marginal(current);
-  if (!marginal.ok()) return Fail(kExitPlanningFailure, marginal.status());
+  if (!marginal.ok()) return FailProgram(kExitPlanningFailure, marginal.status());
   ActiveSlamSettings& active_slam = settings.active_slam;
   const double current_uncertainty = Utility(*marginal, active_slam.planner.utility);
   if (!(current_uncertainty > 0.0 && std::isfinite(current_uncertainty))) {
-    return Fail(kExitPlanningFailure,
+    return FailProgram(kExitPlanningFailure,
                 NumericalFailureError("the current node " + std::to_string(current) +
                                       " has no positive-definite covariance (U " +
                                       ExactNumber(current_uncertainty) +
@@ -246,10 +243,10 @@ int Run() {
   // keyframes with saliency, and plans with the default (prior-only) registration model.
   ActiveSlamPlugin plugin;
   if (Status initialized = plugin.Initialize(active_slam.ToConfig()); !initialized.ok()) {
-    return Fail(kExitBadInput, initialized.WithContext("flags"));
+    return FailProgram(kExitBadInput, initialized.WithContext("flags"));
   }
   if (Status trained = plugin.OnSnapshot(*snapshot); !trained.ok()) {
-    return Fail(ExitCodeOf(trained), trained.WithContext("training the saliency GP"));
+    return FailProgram(ExitCodeOf(trained), trained.WithContext("training the saliency GP"));
   }
   const SaliencyGpOptions& gp = plugin.saliency()->options();
   std::printf("%s: %d nodes (%zu with saliency), current %lld at (%.2f, %.2f, %.2f), U %.4g, "
@@ -261,7 +258,7 @@ int Run() {
               gp.length_scale, gp.signal_variance, gp.noise_variance,
               active_slam.fit_gp ? " (fitted)" : "");
   auto result = plugin.Plan(current, *lookahead);
-  if (!result.ok()) return Fail(ExitCodeOf(result.status()), result.status().WithContext("planning"));
+  if (!result.ok()) return FailProgram(ExitCodeOf(result.status()), result.status().WithContext("planning"));
 
   std::printf("%s\n", result->stats.ToString().c_str());
   std::printf("action %s (%s): predicted U %.4g over %.2f m (revisit %.2f m, %.2f expected "
@@ -273,7 +270,7 @@ int Run() {
     const Status written = WriteFileAtomically(
         FLAGS_json, PlanJson(*result, current, current_uncertainty,
                              active_slam.planner.uncertainty_threshold));
-    if (!written.ok()) return Fail(kExitBadInput, written);
+    if (!written.ok()) return FailProgram(kExitBadInput, written);
   }
   return 0;
 }
@@ -283,13 +280,9 @@ int Run() {
 
 int main(int argc, char** argv) {
   oasis::plan::RegisterSettingsFlags(oasis::ProgramDefaults());
-  gflags::SetUsageMessage(
+  oasis::InitProgram(&argc, &argv,
       "plan one active-SLAM planning event: oasis_plan --graph=F.g2o --saliency=S.csv "
       "--lookahead=L.csv [--current=ID] [--budget_ms=N] [--iterations=K] [--seed=K] "
       "[--json=OUT]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  // Warnings (a deprecated flag, a GP fit that failed) are for the user, on stderr.
-  if (gflags::GetCommandLineFlagInfoOrDie("stderrthreshold").is_default) FLAGS_stderrthreshold = 1;
-  google::InitGoogleLogging(argv[0]);
   return oasis::Run();
 }

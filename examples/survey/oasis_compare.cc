@@ -32,6 +32,7 @@
 #include "oasis/survey/survey_output.h"
 #include "oasis/survey/survey_pictures.h"
 #include "oasis/survey/survey_simulator.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(scenario, "", "built-in scenario: basin-alternating, basin-band (default), hull-patches, hull-large");
 DEFINE_string(scenario_file, "", "a scenario file (docs/scenario_file.md) instead of --scenario");
@@ -49,10 +50,6 @@ namespace {
 
 using namespace oasis::survey;
 
-int Fail(int code, const oasis::Status& status) {
-  std::fprintf(stderr, "oasis_compare: %s\n", status.ToString().c_str());
-  return code;
-}
 
 struct Run {
   Strategy strategy;
@@ -88,30 +85,28 @@ void PrintImageryCosts(const std::vector<Run>& runs, const std::vector<Strategy>
 }  // namespace
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("all strategies over seeds: oasis_compare --scenario=basin-band --seeds=1,2,3 --out=DIR");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv, "all strategies over seeds: oasis_compare --scenario=basin-band --seeds=1,2,3 --out=DIR");
 
   auto scenario = ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
-  if (!scenario.ok()) return Fail(1, scenario.status());
+  if (!scenario.ok()) return FailProgram(1, scenario.status());
   if (FLAGS_iterations >= 0) scenario->active_slam.iterations = FLAGS_iterations;
   if (FLAGS_budget_ms >= 0.0) scenario->active_slam.budget_ms = FLAGS_budget_ms;
-  if (auto valid = scenario->Validate(); !valid.ok()) return Fail(1, valid);
+  if (auto valid = scenario->Validate(); !valid.ok()) return FailProgram(1, valid);
   std::vector<Strategy> strategies;
   for (const std::string& name : oasis::SplitCommaList(FLAGS_strategies)) {
     const auto strategy = ParseStrategy(name);
-    if (!strategy.ok()) return Fail(1, strategy.status().WithContext("--strategies"));
+    if (!strategy.ok()) return FailProgram(1, strategy.status().WithContext("--strategies"));
     strategies.push_back(*strategy);
   }
   const auto parsed_seeds = oasis::ParseSeedList(FLAGS_seeds, "seeds");
-  if (!parsed_seeds.ok()) return Fail(1, parsed_seeds.status());
+  if (!parsed_seeds.ok()) return FailProgram(1, parsed_seeds.status());
   const std::vector<unsigned>& seeds = *parsed_seeds;
   if (strategies.empty() || seeds.empty()) {
-    return Fail(1, oasis::InvalidArgumentError("--strategies and --seeds must name at least one each"));
+    return FailProgram(1, oasis::InvalidArgumentError("--strategies and --seeds must name at least one each"));
   }
 
   const auto imagery = oasis::rendered_survey::ImageryFromFlags(&*scenario);
-  if (!imagery.ok()) return Fail(1, imagery.status());
+  if (!imagery.ok()) return FailProgram(1, imagery.status());
 
   // Proposed runs first: they take longest, so the threads finish together.
   std::vector<Run> runs;
@@ -154,7 +149,7 @@ int main(int argc, char** argv) {
   for (std::thread& thread : threads) thread.join();
   for (const Run& run : runs) {
     if (!run.result.ok()) {
-      return Fail(2, run.result.status().WithContext(std::string(ToString(run.strategy)) + " seed " +
+      return FailProgram(2, run.result.status().WithContext(std::string(ToString(run.strategy)) + " seed " +
                                                      std::to_string(run.seed)));
     }
   }
@@ -229,7 +224,7 @@ int main(int argc, char** argv) {
       if (written.ok()) {
         written = WriteSurveyPictures(*runs[i].result, simulators[i]->world(), *simulators[i]->final_saliency(), dir);
       }
-      if (!written.ok()) return Fail(2, written);
+      if (!written.ok()) return FailProgram(2, written);
     }
     const std::string json_path = (std::filesystem::path(FLAGS_out) / "compare.json").string();
     const std::string picture = (std::filesystem::path(FLAGS_out) / "uncertainty_comparison.png").string();
@@ -242,7 +237,7 @@ int main(int argc, char** argv) {
       written = oasis::rendered_survey::WriteTexturePicture(
           *imagery->renderer, (std::filesystem::path(FLAGS_out) / "texture.png").string());
     }
-    if (!written.ok()) return Fail(2, written);
+    if (!written.ok()) return FailProgram(2, written);
     std::printf("\nwrote %s, %s and each run's files in %s/<strategy>-seed<K>/\n", json_path.c_str(),
                 picture.c_str(), FLAGS_out.c_str());
   }

@@ -17,6 +17,7 @@
 #include "oasis/survey/survey_output.h"
 #include "oasis/survey/survey_pictures.h"
 #include "oasis/survey/survey_simulator.h"
+#include "oasis/support/program.h"
 
 DEFINE_string(scenario, "", "built-in scenario: basin-alternating, basin-band (default), hull-patches, hull-large");
 DEFINE_string(scenario_file, "", "a scenario file (docs/scenario_file.md) instead of --scenario");
@@ -27,27 +28,21 @@ DEFINE_bool(progress, true, "print progress to stderr");
 
 namespace {
 
-int Fail(int code, const oasis::Status& status) {
-  std::fprintf(stderr, "oasis_survey: %s\n", status.ToString().c_str());
-  return code;
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("one simulated survey: oasis_survey --scenario=basin-band --strategy=proposed --out=DIR");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  oasis::InitProgram(&argc, &argv, "one simulated survey: oasis_survey --scenario=basin-band --strategy=proposed --out=DIR");
   using namespace oasis::survey;
 
   auto scenario = ChooseScenario(FLAGS_scenario, FLAGS_scenario_file, "basin-band");
-  if (!scenario.ok()) return Fail(1, scenario.status());
+  if (!scenario.ok()) return FailProgram(1, scenario.status());
   const auto strategy = ParseStrategy(FLAGS_strategy);
-  if (!strategy.ok()) return Fail(1, strategy.status().WithContext("--strategy"));
+  if (!strategy.ok()) return FailProgram(1, strategy.status().WithContext("--strategy"));
   const auto imagery = oasis::rendered_survey::ImageryFromFlags(&*scenario);
-  if (!imagery.ok()) return Fail(1, imagery.status());
+  if (!imagery.ok()) return FailProgram(1, imagery.status());
   auto simulator = SurveySimulator::Create(*scenario, *strategy, FLAGS_seed, imagery->Make(FLAGS_seed));
-  if (!simulator.ok()) return Fail(1, simulator.status());
+  if (!simulator.ok()) return FailProgram(1, simulator.status());
 
   int last_percent = -1;
   const auto progress = [&](double fraction, int keyframes) {
@@ -58,7 +53,7 @@ int main(int argc, char** argv) {
                  ToString(*strategy), percent, keyframes);
   };
   const auto result = (*simulator)->Run(progress);
-  if (!result.ok()) return Fail(2, result.status());
+  if (!result.ok()) return FailProgram(2, result.status());
 
   const SurveySummary summary = result->Summarize();
   const PredictionErrors errors = ComputePredictionErrors(*result);
@@ -77,7 +72,7 @@ int main(int argc, char** argv) {
   if (!FLAGS_out.empty()) {
     oasis::Status written = WriteSurveyFiles(*result, FLAGS_out);
     if (written.ok()) written = WriteSurveyPictures(*result, (*simulator)->world(), *(*simulator)->final_saliency(), FLAGS_out);
-    if (!written.ok()) return Fail(2, written);
+    if (!written.ok()) return FailProgram(2, written);
     std::printf("wrote %s/{summary.json,trajectory.csv,uncertainty.csv,trajectory_top.png,trajectory_time.png,"
                 "uncertainty.png,saliency.png%s}\n", FLAGS_out.c_str(),
                 result->link_reliability.empty() ? "" : ",link_reliability.png");

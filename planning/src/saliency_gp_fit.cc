@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "oasis/planning/nelder_mead.h"
 #include "saliency_gp_internal.h"
 
 namespace oasis {
@@ -214,14 +215,10 @@ StatusOr<SaliencyGpOptions> FitSaliencyGpHyperparameters(
       {std::log(start.length_scale), std::log(start.noise_variance / start.signal_variance),
        std::log(start.cross_track_length_ratio * start.length_scale)});
   OASIS_ASSIGN_OR_RETURN(double start_cost, consider(start_theta));
-  std::vector<int> free_dimensions;
   Theta step{0.0, 0.0, 0.0};
   for (int d = 0; d < kDimensions; ++d) {
     const double range = objective.upper()[d] - objective.lower()[d];
-    if (range > 0.0) {
-      free_dimensions.push_back(d);
-      step[d] = range / (fit.grid_size - 1);
-    }
+    if (range > 0.0) step[d] = range / (fit.grid_size - 1);
   }
   // The grid, all dimensions at once (a fixed one has a single point).
   std::array<int, kDimensions> count;
@@ -243,80 +240,18 @@ StatusOr<SaliencyGpOptions> FitSaliencyGpHyperparameters(
     }
   }
 
-  // Nelder–Mead over the free dimensions, vertices clamped to the box, from the best grid point
-  // with edges of one grid step (pointing inwards at an upper bound). Each step is taken only
-  // when the budget still allows all the evaluations it may need.
-  const int dimension = static_cast<int>(free_dimensions.size());
-  int budget = fit.max_refinement_evaluations;
-  const auto evaluate = [&](const Theta& theta, double* cost) -> Status {
-    --budget;
-    OASIS_ASSIGN_OR_RETURN(*cost, consider(theta));
-    return Status::Ok();
-  };
-  const auto combine = [&](const Theta& a, const Theta& b, double t) {  // a + t (b − a)
-    Theta result = a;
-    for (int d : free_dimensions) result[d] = a[d] + t * (b[d] - a[d]);
-    return objective.Clamp(result);
-  };
-  std::vector<std::pair<double, Theta>> simplex{{best_cost, best_theta}};
-  if (dimension > 0 && budget >= dimension) {
-    for (int d : free_dimensions) {
-      Theta vertex = best_theta;
-      const bool room_above = vertex[d] + step[d] <= objective.upper()[d];
-      vertex[d] += room_above ? step[d] : -step[d];
-      vertex = objective.Clamp(vertex);
-      double cost = 0.0;
-      OASIS_RETURN_IF_ERROR(evaluate(vertex, &cost));
-      simplex.emplace_back(cost, vertex);
-    }
-  }
-  const auto by_cost = [](const auto& a, const auto& b) { return a.first < b.first; };
-  while (dimension > 0 && static_cast<int>(simplex.size()) == dimension + 1 && budget > 0) {
-    std::stable_sort(simplex.begin(), simplex.end(), by_cost);
-    double span = 0.0;
-    for (const auto& vertex : simplex) {
-      for (int d : free_dimensions) {
-        span = std::max(span, std::abs(vertex.second[d] - simplex[0].second[d]));
-      }
-    }
-    if (span < fit.tolerance) break;
-    Theta centroid = simplex[0].second;
-    for (int d : free_dimensions) {
-      centroid[d] = 0.0;
-      for (int v = 0; v < dimension; ++v) centroid[d] += simplex[v].second[d] / dimension;
-    }
-    std::pair<double, Theta>& worst = simplex.back();
-    const double best_vertex_cost = simplex[0].first;
-    const double second_worst_cost = simplex[dimension - 1].first;
-    const Theta reflected = combine(centroid, worst.second, -1.0);
-    double reflected_cost = 0.0;
-    OASIS_RETURN_IF_ERROR(evaluate(reflected, &reflected_cost));
-    if (reflected_cost < best_vertex_cost) {
-      worst = {reflected_cost, reflected};
-      if (budget <= 0) break;
-      const Theta expanded = combine(centroid, reflected, 2.0);
-      double expanded_cost = 0.0;
-      OASIS_RETURN_IF_ERROR(evaluate(expanded, &expanded_cost));
-      if (expanded_cost < reflected_cost) worst = {expanded_cost, expanded};
-    } else if (reflected_cost < second_worst_cost) {
-      worst = {reflected_cost, reflected};
-    } else {
-      if (budget <= 0) break;
-      const bool outside = reflected_cost < worst.first;
-      const Theta contracted = combine(centroid, outside ? reflected : worst.second, 0.5);
-      double contracted_cost = 0.0;
-      OASIS_RETURN_IF_ERROR(evaluate(contracted, &contracted_cost));
-      if (contracted_cost < std::min(reflected_cost, worst.first)) {
-        worst = {contracted_cost, contracted};
-      } else {
-        if (budget < dimension) break;
-        for (size_t v = 1; v < simplex.size(); ++v) {  // shrink towards the best vertex
-          simplex[v].second = combine(simplex[0].second, simplex[v].second, 0.5);
-          OASIS_RETURN_IF_ERROR(evaluate(simplex[v].second, &simplex[v].first));
-        }
-      }
-    }
-  }
+  // Nelder–Mead from the best grid point, edges of one grid step (pointing inwards at an upper
+  // bound), vertices clamped to the box; `consider` keeps the best evaluation.
+  const auto to_vector = [](const Theta& theta) { return Eigen::Vector3d(theta[0], theta[1], theta[2]); };
+  NelderMeadOptions refinement;
+  refinement.max_evaluations = fit.max_refinement_evaluations;
+  refinement.tolerance = fit.tolerance;
+  OASIS_RETURN_IF_ERROR(
+      MinimizeNelderMead(
+          [&](const Eigen::VectorXd& x) { return consider({x[0], x[1], x[2]}); },
+          to_vector(best_theta), best_cost, to_vector(step), to_vector(objective.lower()),
+          to_vector(objective.upper()), refinement)
+          .status());
 
   if (!(best.log_marginal_likelihood > -HUGE_VAL)) {
     return NumericalFailureError(

@@ -17,6 +17,18 @@ std::string WriteScenario(const std::string& name, const std::string& contents) 
   return testing::WriteScratchFile("oasis_survey_test_", name, contents);
 }
 
+// --help shows the program's own flags, not gflags' and glog's (--helpfull has those).
+TEST(OasisSurveyTest, HelpListsTheProgramsOwnFlags) {
+  const ProgramRun help = testing::RunProgram("oasis_compare", "--help");
+  EXPECT_EQ(help.exit_code, 0) << help.output;
+  EXPECT_NE(help.output.find("all strategies over seeds"), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("-scenario_file"), std::string::npos) << help.output;
+  EXPECT_EQ(help.output.find("-logtostderr"), std::string::npos) << help.output;
+  EXPECT_EQ(help.output.find("-flagfile"), std::string::npos) << help.output;
+  const ProgramRun full = testing::RunProgram("oasis_compare", "--helpfull");
+  EXPECT_NE(full.output.find("-logtostderr"), std::string::npos) << full.output;
+}
+
 TEST(OasisSurveyTest, RefusesABadScenarioFileNamingTheLineAndKey) {
   const std::string file = WriteScenario("bad.scenario", "base = basin-band\ntrackline_spacing = wide\n");
   const ProgramRun run = testing::RunProgram("oasis_survey", "--scenario_file=" + file);
