@@ -5,19 +5,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "oasis/base/key_value_text.h"
 #include "oasis/base/number_text.h"
 
 namespace oasis {
 namespace {
-
-constexpr const char* kWhitespace = " \t\r";
-
-std::string Trim(const std::string& text) {
-  const std::size_t begin = text.find_first_not_of(kWhitespace);
-  if (begin == std::string::npos) return "";
-  const std::size_t end = text.find_last_not_of(kWhitespace);
-  return text.substr(begin, end - begin + 1);
-}
 
 bool IsValidKey(const std::string& key) {
   if (key.empty()) return false;
@@ -62,28 +54,19 @@ StatusOr<bool> ParseBool(const std::string& key, const std::string& value) {
 StatusOr<PluginConfig> PluginConfig::Parse(const std::string& text) {
   PluginConfig config;
   std::map<std::string, int> first_line;
-  std::istringstream stream(text);
-  std::string raw;
-  int line_number = 0;
-  while (std::getline(stream, raw)) {
-    ++line_number;
-    const std::string line = Trim(raw);
-    if (line.empty() || line[0] == '#') continue;
-    const std::string where = "line " + std::to_string(line_number) + ": ";
-    const std::size_t equals = line.find('=');
-    if (equals == std::string::npos) {
-      return InvalidArgumentError(where + "expected key=value, got '" + line + "'");
-    }
-    std::string key = Trim(line.substr(0, equals));
+  OASIS_RETURN_IF_ERROR(ForEachKeyValue(text, KeyValueOptions{}, [&](const KeyValueLine& line) {
+    const std::string where = "line " + std::to_string(line.line) + ": ";
+    std::string key(line.key);
     if (key.compare(0, 2, "--") == 0) key.erase(0, 2);
     if (!IsValidKey(key)) return InvalidArgumentError(where + "bad key '" + key + "'");
-    const auto [it, inserted] = first_line.emplace(key, line_number);
+    const auto [it, inserted] = first_line.emplace(key, line.line);
     if (!inserted) {
       return InvalidArgumentError(where + "key '" + key + "' repeated (first on line " +
                                   std::to_string(it->second) + ")");
     }
-    config.values_[key] = Trim(line.substr(equals + 1));
-  }
+    config.values_[key] = std::string(line.value);
+    return Status::Ok();
+  }));
   return config;
 }
 

@@ -39,7 +39,7 @@ TEST(PluginConfigTest, ParseErrorsNameTheLine) {
   StatusOr<PluginConfig> config = PluginConfig::Parse("a=1\nmax_iterations 200\n");
   ASSERT_FALSE(config.ok());
   EXPECT_EQ(config.status().code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(config.status().message(), "line 2: expected key=value, got 'max_iterations 200'");
+  EXPECT_EQ(config.status().message(), "line 2: 'max_iterations 200' has no '=' (expected key = value)");
 
   config = PluginConfig::Parse("a b=1\n");
   ASSERT_FALSE(config.ok());
@@ -47,7 +47,7 @@ TEST(PluginConfigTest, ParseErrorsNameTheLine) {
 
   config = PluginConfig::Parse("=1\n");
   ASSERT_FALSE(config.ok());
-  EXPECT_EQ(config.status().message(), "line 1: bad key ''");
+  EXPECT_EQ(config.status().message(), "line 1: '=1' has no key before '='");
 
   config = PluginConfig::Parse("rate=1\n# x\nrate=2\n");
   ASSERT_FALSE(config.ok());
@@ -165,7 +165,7 @@ TEST(PluginConfigTest, FromFile) {
 
   config = PluginConfig::FromFile(bad);
   ASSERT_FALSE(config.ok());
-  EXPECT_EQ(config.status().message(), bad + ": line 2: expected key=value, got 'rate'");
+  EXPECT_EQ(config.status().message(), bad + ": line 2: 'rate' has no '=' (expected key = value)");
 
   config = PluginConfig::FromFile(::testing::TempDir() + "/no_such_plugin_config.conf");
   ASSERT_FALSE(config.ok());

@@ -14,6 +14,7 @@
 
 #include <glog/logging.h>
 
+#include "oasis/base/key_value_text.h"
 #include "oasis/base/number_text.h"
 
 namespace oasis::survey {
@@ -131,13 +132,6 @@ std::optional<std::string> RenamedKey(const std::string& key) {
   return std::nullopt;
 }
 
-bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-std::string_view Trim(std::string_view text) {
-  while (!text.empty() && IsBlank(text.front())) text.remove_prefix(1);
-  while (!text.empty() && IsBlank(text.back())) text.remove_suffix(1);
-  return text;
-}
 
 // The whole of `text` as a finite number (or an int): nullptr, or what is wrong with the text.
 const char* ParseReal(std::string_view text, double* value) {
@@ -195,29 +189,18 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
   int first_key_line = 0;
   std::string first_key;
   bool patches_replaced = false;
-  std::string raw;
-  int line_number = 0;
-  while (std::getline(in, raw)) {
-    ++line_number;
-    std::string_view line = raw;
-    if (line_number == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 BOM
-    const size_t hash = line.find('#');
-    if (hash != std::string_view::npos) line = line.substr(0, hash);
-    line = Trim(line);
-    if (line.empty()) continue;
-
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  if (in.bad()) return UnavailableError(source_name + ": read error");
+  KeyValueOptions options;
+  options.trailing_comments = true;
+  options.source = source_name;
+  const Status read = ForEachKeyValue(contents.str(), options, [&](const KeyValueLine& kv) -> Status {
+    const int line_number = kv.line;
+    const std::string_view line = kv.text;
+    const std::string_view value = kv.value;
     const LineContext at(source_name, line_number);
-    const size_t equals = line.find('=');
-    if (equals == std::string_view::npos) {
-      return InvalidArgumentError(at.Where() + ": '" + std::string(line) +
-                                  "' has no '=' (expected key = value)");
-    }
-    const std::string_view key_text = Trim(line.substr(0, equals));
-    const std::string_view value = Trim(line.substr(equals + 1));
-    if (key_text.empty()) {
-      return InvalidArgumentError(at.Where() + ": '" + std::string(line) + "' has no key before '='");
-    }
-    std::string key(key_text);
+    std::string key(kv.key);
     const std::string as_written = key;
     const std::optional<std::string> renamed = RenamedKey(key);
     if (renamed.has_value()) key = *renamed;
@@ -352,8 +335,9 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
         break;
       }
     }
-  }
-  if (in.bad()) return UnavailableError(source_name + ": read error after line " + std::to_string(line_number));
+    return Status::Ok();
+  });
+  OASIS_RETURN_IF_ERROR(read);
   // A planner setting out of range is named with the line that gave it.
   const Status planner = scenario.active_slam.Validate();
   if (!planner.ok()) {

@@ -24,9 +24,9 @@ class PluginConfig {
  public:
   PluginConfig() = default;
 
-  // Parses the text form. InvalidArgument names the line, e.g. "line 3: expected key=value, got
-  // 'max_iterations 200'", "line 5: bad key 'a b'", "line 7: key 'rate' repeated (first on
-  // line 2)".
+  // Parses the text form (the lexer of oasis/base/key_value_text.h). InvalidArgument names the
+  // line, e.g. "line 3: 'max_iterations 200' has no '=' (expected key = value)", "line 5: bad key
+  // 'a b'", "line 7: key 'rate' repeated (first on line 2)".
   static StatusOr<PluginConfig> Parse(const std::string& text);
   // Reads and parses a file. NotFound when it cannot be opened; parse errors are prefixed with
   // the path.
