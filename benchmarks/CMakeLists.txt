@@ -6,6 +6,13 @@ if(TARGET oasis::core)
     DEPS oasis::core oasis::support Ceres::ceres gflags glog::glog)
   target_compile_definitions(bench_backend PRIVATE OASIS_SHARED_DATA_DIR="${OASIS_SHARED_DATA_DIR}")
 endif()
+# The evaluator's kernels, with Google Benchmark.
+find_package(benchmark QUIET)
+if(TARGET oasis::planning AND TARGET benchmark::benchmark)
+  oasis_add_program(bench_kernels SOURCES planning/bench_kernels.cc
+    DEPS oasis::planning benchmark::benchmark)
+  target_include_directories(bench_kernels PRIVATE ${PROJECT_SOURCE_DIR}/planning/src)
+endif()
 if(TARGET oasis::plugins)
   oasis_add_program(bench_candidate_eval
     SOURCES planning/bench_candidate_eval.cc
