@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "ceres_example_formulation.h"
-#include "oasis/base/atomic_file.h"
 #include "oasis/core/g2o_io.h"
 #include "oasis/core/g2o_pose_graph.h"
 #include "oasis/core/initialization.h"
@@ -109,7 +108,7 @@ int Run() {
           .EndObject();
     }
     json.EndArray().EndObject();
-    const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    const Status written = json.WriteFile(FLAGS_json);
     if (!written.ok()) {
       std::fprintf(stderr, "bench_backend: %s\n", written.message().c_str());
       return 1;

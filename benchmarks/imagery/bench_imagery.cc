@@ -23,7 +23,6 @@
 
 #include <opencv2/core.hpp>
 
-#include "oasis/base/atomic_file.h"
 #include "oasis/base/so3.h"
 #include "oasis/support/json_writer.h"
 #include "oasis/factors/camera_registration_factor.h"
@@ -191,7 +190,7 @@ int Main() {
   std::printf("(the scenario's registration sigma: bearing %.2f deg, rotation %.2f deg)\n",
               scenario->sensors.registration_sigma[0] / kDegree, scenario->sensors.registration_sigma[2] / kDegree);
   if (!FLAGS_json.empty()) {
-    const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    const Status written = json.WriteFile(FLAGS_json);
     if (!written.ok()) return FailProgram(2, written);
   }
   return 0;

@@ -36,7 +36,6 @@
 #include <string>
 #include <vector>
 
-#include "oasis/base/atomic_file.h"
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/core/g2o_pose_graph.h"
 #include "oasis/base/number_text.h"
@@ -572,7 +571,7 @@ int Main() {
           .EndObject();
     }
     json.EndArray().EndObject();
-    const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    const Status written = json.WriteFile(FLAGS_json);
     if (!written.ok()) {
       std::fprintf(stderr, "%s\n", written.ToString().c_str());
       return 1;

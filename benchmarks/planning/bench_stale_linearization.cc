@@ -28,7 +28,6 @@
 #include <unordered_map>
 #include <vector>
 
-#include "oasis/base/atomic_file.h"
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/core/g2o_pose_graph.h"
 #include "oasis/support/json_writer.h"
@@ -192,7 +191,7 @@ int Main() {
         .Key("median_largest_marginal_relative_error").Double(Median(marginal_errors))
         .Key("largest_marginal_relative_error").Double(largest(marginal_errors))
         .EndObject();
-    const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    const Status written = json.WriteFile(FLAGS_json);
     if (!written.ok()) return FailProgram(written);
   }
   return 0;

@@ -18,7 +18,6 @@
 #include <string>
 #include <vector>
 
-#include "oasis/base/atomic_file.h"
 #include "oasis/support/flag_lists.h"
 #include "oasis/support/json_writer.h"
 #include "oasis/survey/scenario_choice.h"
@@ -110,7 +109,7 @@ int Main() {
       json.EndObject().EndObject();
     }
     json.EndArray().EndObject();
-    const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    const Status written = json.WriteFile(FLAGS_json);
     if (!written.ok()) return FailProgram(1, written);
   }
   return 0;

@@ -26,7 +26,6 @@
 #include <thread>
 #include <vector>
 
-#include "oasis/base/atomic_file.h"
 #include "oasis/support/flag_lists.h"
 #include "oasis/support/json_writer.h"
 #include "oasis/planning/link_calibration.h"
@@ -168,7 +167,7 @@ int Main() {
     json.Key("calibrated_chance_within_tolerance").Double(calibrated_chance);
     json.Key("wall_seconds").Double(wall);
     json.EndObject();
-    const Status written = WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    const Status written = json.WriteFile(FLAGS_json);
     if (!written.ok()) return FailProgram(1, written);
   }
   return 0;

@@ -14,7 +14,6 @@
 
 #include <cstdio>
 
-#include "oasis/base/atomic_file.h"
 #include "oasis/base/so3.h"
 #include "oasis/support/json_writer.h"
 #include "oasis/imagery/image_saliency.h"
@@ -84,7 +83,7 @@ int main(int argc, char** argv) {
   }
   json.EndObject();
   if (!FLAGS_json.empty()) {
-    const oasis::Status written = oasis::WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    const oasis::Status written = json.WriteFile(FLAGS_json);
     if (!written.ok()) return FailProgram(written);
   }
   return 0;

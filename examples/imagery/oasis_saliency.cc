@@ -9,7 +9,6 @@
 
 #include <cstdio>
 
-#include "oasis/base/atomic_file.h"
 #include "oasis/support/flag_lists.h"
 #include "oasis/support/json_writer.h"
 #include "oasis/imagery/image_saliency.h"
@@ -48,7 +47,7 @@ int main(int argc, char** argv) {
     json.BeginObject().Key("local_saliency").Double(saliency->local)
         .Key("global_saliency").Double(saliency->global).Key("features").Int(saliency->features)
         .Key("words").Int(saliency->words_in_vocabulary).Key("against").Int(others).EndObject();
-    const oasis::Status written = oasis::WriteFileAtomically(FLAGS_json, json.str() + "\n");
+    const oasis::Status written = json.WriteFile(FLAGS_json);
     if (!written.ok()) return FailProgram(written);
   }
   return 0;

@@ -23,7 +23,6 @@
 #include <sstream>
 #include <thread>
 
-#include "oasis/base/atomic_file.h"
 #include "oasis/support/json_writer.h"
 #include "oasis/support/flag_lists.h"
 #include "oasis/planning/reduced_path_evaluator.h"
@@ -228,7 +227,7 @@ int main(int argc, char** argv) {
     }
     const std::string json_path = (std::filesystem::path(FLAGS_out) / "compare.json").string();
     const std::string picture = (std::filesystem::path(FLAGS_out) / "uncertainty_comparison.png").string();
-    oasis::Status written = oasis::WriteFileAtomically(json_path, json.str() + "\n");
+    oasis::Status written = json.WriteFile(json_path);
     if (written.ok()) {
       written = WriteUncertaintyComparison(first_runs, scenario->name + ": uncertainty, seed " +
                                                            std::to_string(seeds.front()), picture);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "oasis/base/atomic_file.h"
+
 namespace oasis {
 
 nlohmann::ordered_json& JsonWriter::Put(nlohmann::ordered_json value) {
@@ -59,6 +61,10 @@ JsonWriter& JsonWriter::Int(std::int64_t value) {
 JsonWriter& JsonWriter::Bool(bool value) {
   Put(value);
   return *this;
+}
+
+Status JsonWriter::WriteFile(const std::string& path) const {
+  return WriteFileAtomically(path, str() + "\n");
 }
 
 JsonWriter& JsonWriter::Null() {

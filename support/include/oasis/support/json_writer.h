@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "oasis/base/status.h"
+
 namespace oasis {
 
 class JsonWriter {
@@ -34,6 +36,8 @@ class JsonWriter {
   // The document so far (indented by 2, no final line break).
   std::string str() const { return root_.dump(2); }
   const nlohmann::ordered_json& document() const { return root_; }
+  // Writes str() and a line break to `path`, whole or not at all (WriteFileAtomically).
+  Status WriteFile(const std::string& path) const;
 
  private:
   // Puts a value into the open container (under the pending key in an object) or as the root;
