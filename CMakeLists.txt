@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(oasis VERSION 0.1.0 LANGUAGES CXX)
+project(oasis VERSION 0.2.0 LANGUAGES CXX)
 
 # oasis: Opportunistic Active SLAM for Inspection Surveys.
 set(CMAKE_CXX_STANDARD 17)

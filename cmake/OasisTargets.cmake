@@ -18,11 +18,14 @@ function(oasis_add_library)
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
-# oasis_add_program(<name> SOURCES ... DEPS ...): an executable in build/bin, installed.
+# oasis_add_program(<name> [NO_INSTALL] SOURCES ... DEPS ...): an executable in build/bin,
+# installed unless NO_INSTALL (the benchmarks, which measure the build tree).
 function(oasis_add_program name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_INSTALL" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
-  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(NOT ARG_NO_INSTALL)
+    install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
 endfunction()

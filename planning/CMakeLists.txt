@@ -26,5 +26,6 @@ if(OASIS_PLANNING_SOURCES)
     SOURCES ${OASIS_PLANNING_SOURCES}
     PUBLIC_DEPS oasis::snapshot oasis::factors
     PRIVATE_DEPS CHOLMOD::CHOLMOD)
+  target_include_directories(oasis_planning PRIVATE ${OASIS_CORE_INTERNAL_INCLUDE_DIR})
 endif()
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -11,10 +11,12 @@
 namespace oasis {
 namespace {
 
-// gflags' and glog's own flags, by the file that defines them.
+// gflags' and glog's own flags, by the base name of the file that defines them.
 bool IsLibraryFlag(const gflags::CommandLineFlagInfo& flag) {
-  for (const char* library : {"gflags", "glog", "logging.cc", "vlog_is_on.cc", "utilities.cc"}) {
-    if (flag.filename.find(library) != std::string::npos) return true;
+  const std::string file = flag.filename.substr(flag.filename.find_last_of('/') + 1);
+  for (const char* library : {"gflags.cc", "gflags_reporting.cc", "gflags_completions.cc",
+                              "logging.cc", "vlog_is_on.cc", "utilities.cc", "signalhandler.cc"}) {
+    if (file == library) return true;
   }
   return false;
 }
@@ -40,7 +42,8 @@ void InitProgram(int* argc, char*** argv, const std::string& usage) {
     }
   }
   gflags::ParseCommandLineFlags(argc, argv, true);
-  if (gflags::GetCommandLineFlagInfoOrDie("stderrthreshold").is_default) {
+  if (gflags::GetCommandLineFlagInfoOrDie("stderrthreshold").is_default &&
+      std::getenv("GLOG_stderrthreshold") == nullptr) {
     FLAGS_stderrthreshold = google::GLOG_WARNING;
   }
   google::InitGoogleLogging((*argv)[0]);

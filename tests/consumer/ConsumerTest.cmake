@@ -11,7 +11,9 @@ add_test(NAME ConsumerProject
 set_tests_properties(ConsumerProject PROPERTIES LABELS consumer TIMEOUT 600)
 
 # ctest "ConsumerPluginsWithoutCeres": the same for tests/consumer_plugins, a program that links
-# only oasis::plugins, configured with Ceres made unfindable; ldd must list no libceres.
+# only oasis::plugins, configured with Ceres made unfindable; ldd must list no libceres. (Shared
+# builds only: a static oasis links its private dependencies, Ceres among them, into the consumer.)
+if(BUILD_SHARED_LIBS)
 add_test(NAME ConsumerPluginsWithoutCeres
   COMMAND ${CMAKE_COMMAND}
     -DOASIS_BINARY_DIR=${PROJECT_BINARY_DIR}
@@ -23,3 +25,4 @@ add_test(NAME ConsumerPluginsWithoutCeres
     -DFORBIDDEN_LIBRARY=libceres
     -P ${CMAKE_CURRENT_LIST_DIR}/run_consumer_test.cmake)
 set_tests_properties(ConsumerPluginsWithoutCeres PROPERTIES LABELS consumer TIMEOUT 600)
+endif()

@@ -35,6 +35,14 @@ TEST(JsonWriterTest, WritesNestedValuesInTheOrderGiven) {
   EXPECT_EQ(keys, (std::vector<std::string>{"name", "count", "ok", "nothing", "rows", "after"}));
 }
 
+// Bytes that are not UTF-8 are replaced, not thrown on (a whole survey ran before the write).
+TEST(JsonWriterTest, TextThatIsNotUtf8IsWrittenWithReplacements) {
+  JsonWriter json;
+  json.BeginObject().Key("name").String("caf\xE9").EndObject();
+  const nlohmann::json parsed = nlohmann::json::parse(json.str());
+  EXPECT_EQ(parsed["name"], "caf\xEF\xBF\xBD");
+}
+
 TEST(JsonWriterTest, NonFiniteNumbersAreNull) {
   JsonWriter json;
   json.BeginArray()

@@ -74,7 +74,9 @@ nlohmann::json JsonAt(const nlohmann::json& json, const std::string& pointer) {
 double JsonNumber(const nlohmann::json& json, const std::string& pointer) {
   const nlohmann::json value = JsonAt(json, pointer);
   if (!value.is_number()) {
-    if (!value.is_null()) ADD_FAILURE() << pointer << " is not a number: " << value.dump();
+    if (json.contains(nlohmann::json::json_pointer(pointer))) {
+      ADD_FAILURE() << pointer << " is not a number: " << value.dump();
+    }
     return std::nan("");
   }
   return value.get<double>();

@@ -189,13 +189,16 @@ StatusOr<Scenario> ParseScenario(std::istream& in, const std::string& source_nam
   int first_key_line = 0;
   std::string first_key;
   bool patches_replaced = false;
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  if (in.bad()) return UnavailableError(source_name + ": read error");
+  std::string contents;
+  int lines_read = 0;
+  for (std::string line; std::getline(in, line); ++lines_read) contents += line + '\n';
+  if (in.bad()) {
+    return UnavailableError(source_name + ": read error after line " + std::to_string(lines_read));
+  }
   KeyValueOptions options;
   options.trailing_comments = true;
   options.source = source_name;
-  const Status read = ForEachKeyValue(contents.str(), options, [&](const KeyValueLine& kv) -> Status {
+  const Status read = ForEachKeyValue(contents, options, [&](const KeyValueLine& kv) -> Status {
     const int line_number = kv.line;
     const std::string_view line = kv.text;
     const std::string_view value = kv.value;

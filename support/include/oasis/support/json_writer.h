@@ -4,7 +4,7 @@
 //   JsonWriter json;
 //   json.BeginObject().Key("num_nodes").Int(2500).Key("rows").BeginArray() ... .EndArray()
 //       .EndObject();
-//   json.str();  // {"num_nodes": 2500, "rows": [...]}, indented by 2
+//   json.str();  // {"num_nodes":2500,"rows":[...]} on one line
 //
 // Doubles are written in the shortest form that reads back exactly; NaN and infinities (not
 // JSON) as null. Keys keep the order they were given in.
@@ -33,8 +33,11 @@ class JsonWriter {
   JsonWriter& Bool(bool value);
   JsonWriter& Null();
 
-  // The document so far (indented by 2, no final line break).
-  std::string str() const { return root_.dump(2); }
+  // The document so far, on one line (no final line break). Text that is not valid UTF-8 (a
+  // scenario name in Latin-1, say) is written with U+FFFD in place of the bad bytes.
+  std::string str() const {
+    return root_.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+  }
   const nlohmann::ordered_json& document() const { return root_; }
   // Writes str() and a line break to `path`, whole or not at all (WriteFileAtomically).
   Status WriteFile(const std::string& path) const;
