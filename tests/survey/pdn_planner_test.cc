@@ -72,10 +72,14 @@ double ReferenceExpectedUncertainty(const InformationSnapshot& snapshot, NodeId 
 
   Matrix6d B = Matrix6d::Zero();
   B.block<3, 3>(0, 0) = B.block<3, 3>(3, 3) = T_current.rotation.toRotationMatrix();
-  const Matrix6d Q = inputs.odometry_information.inverse();
+  Matrix6d Q = Matrix6d::Zero();  // the odometry covariance per step, diag(σ²)
+  for (int k = 0; k < 6; ++k) Q(k, k) = std::pow(inputs.sensors.odometry_sigma[k], 2);
+  // Depth and tilt rows, whitened; a sensor of σ 0 is absent and its row stays zero.
   Eigen::Matrix<double, 3, 6> H_absolute = Eigen::Matrix<double, 3, 6>::Zero();
-  H_absolute(0, 2) = 1.0 / inputs.depth_sigma;
-  H_absolute(1, 3) = H_absolute(2, 4) = 1.0 / inputs.attitude_sigma;
+  if (inputs.sensors.depth_sigma > 0.0) H_absolute(0, 2) = 1.0 / inputs.sensors.depth_sigma;
+  if (inputs.sensors.attitude_sigma > 0.0) {
+    H_absolute(1, 3) = H_absolute(2, 4) = 1.0 / inputs.sensors.attitude_sigma;
+  }
   const auto travel = [&](ChainInformation* chain, int from, const Eigen::Vector3d& a,
                           const Eigen::Vector3d& b) {
     const int steps =
@@ -90,7 +94,7 @@ double ReferenceExpectedUncertainty(const InformationSnapshot& snapshot, NodeId 
   const auto predicted = CameraRegistrationFactor::Predict(T_target, T_virtual, inputs.T_v_c);
   if (!predicted.ok()) return std::nan("");
   const auto factor =
-      CameraRegistrationFactor::Create(*predicted, inputs.registration_information, inputs.T_v_c);
+      CameraRegistrationFactor::Create(*predicted, inputs.sensors.RegistrationInformation(), inputs.T_v_c);
   if (!factor.ok()) return std::nan("");
   Eigen::Matrix<double, 5, 6, Eigen::RowMajor> J_target, J_virtual;
   double residual[5];
@@ -114,7 +118,9 @@ double ReferenceExpectedUncertainty(const InformationSnapshot& snapshot, NodeId 
   return p * u[1] + (1.0 - p) * u[0];
 }
 
-TEST(PdnPlannerTest, ExpectedUncertaintyEqualsTheBatchReference) {
+// ChoosePdnTarget's E[U_back] for every target it can choose against the batch reference, with
+// the given depth and attitude sensors (σ 0: the vehicle has none).
+void ExpectTheBatchReference(double depth_sigma, double attitude_sigma) {
   auto fixture = testing::MakeSurveyFixture();
   const auto& snapshot = fixture->problem.snapshot;
   auto covariance = CovarianceRecovery::Create(snapshot);
@@ -123,11 +129,13 @@ TEST(PdnPlannerTest, ExpectedUncertaintyEqualsTheBatchReference) {
   const NodeId current = n - 1;
   PdnInputs inputs;
   inputs.T_v_c = testing::DownLookingCamera();
-  // Odometry far better than the map's, so that the way there and back costs less than the
-  // closure gains and PDN chooses the target.
-  inputs.odometry_information = testing::OdometryInformation() * 1e4;
+  // Odometry far better than the map's (σ / 100), so that the way there and back costs less than
+  // the closure gains and PDN chooses the target.
+  inputs.sensors = testing::FixtureSensors();
+  for (double& sigma : inputs.sensors.odometry_sigma) sigma /= 100.0;
+  inputs.sensors.depth_sigma = depth_sigma;
+  inputs.sensors.attitude_sigma = attitude_sigma;
   inputs.odometry_step_length = 0.5;
-  inputs.registration_information = testing::RegistrationInformation();
   inputs.min_path_gap = 1.0;
   const LinkModel link_model;
   int compared = 0;
@@ -146,6 +154,25 @@ TEST(PdnPlannerTest, ExpectedUncertaintyEqualsTheBatchReference) {
     ++compared;
   }
   EXPECT_GE(compared, 3);
+}
+
+TEST(PdnPlannerTest, ExpectedUncertaintyEqualsTheBatchReference) { ExpectTheBatchReference(0.01, 0.002); }
+
+TEST(PdnPlannerTest, ExpectedUncertaintyEqualsTheBatchReferenceWithoutDepthOrAttitude) {
+  ExpectTheBatchReference(0.0, 0.0);
+  ExpectTheBatchReference(0.01, 0.0);
+}
+
+TEST(PdnPlannerTest, RefusesInvalidSensorsNamingTheField) {
+  auto fixture = testing::MakeSurveyFixture();
+  auto covariance = CovarianceRecovery::Create(fixture->problem.snapshot);
+  ASSERT_TRUE(covariance.ok()) << covariance.status().ToString();
+  const int n = fixture->problem.snapshot->num_nodes();
+  PdnInputs inputs;
+  inputs.sensors.depth_sigma = -1.0;
+  const auto choice = ChoosePdnTarget(*covariance, n - 1, std::vector<double>(n, 0.0), LinkModel(), inputs);
+  EXPECT_EQ(choice.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(choice.status().message().find("depth_sigma"), std::string::npos) << choice.status().message();
 }
 
 }  // namespace

@@ -37,8 +37,6 @@ TEST(SlamSessionTest, KeyframeIdsMustCountFromZero) {
   const CovarianceRecovery* covariance = testing::ValueOrDie(slam.Covariance());
   PdnInputs inputs;
   inputs.T_v_c = world.CameraExtrinsic();
-  inputs.odometry_information = slam.odometry_information();
-  inputs.registration_information = slam.registration_information();
   const auto choice = ChoosePdnTarget(*covariance, 1, {0.0}, LinkModel(), inputs);
   EXPECT_EQ(choice.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(choice.status().message().find("node 1"), std::string::npos) << choice.status().message();

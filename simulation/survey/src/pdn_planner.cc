@@ -24,15 +24,15 @@ Pose3 TravelStraight(const Pose3& T_from, const Eigen::Vector3d& to, const PdnIn
   const Eigen::Vector3d total = to - T_from.translation;
   const int steps = std::max(1, static_cast<int>(std::ceil(total.norm() / inputs.odometry_step_length)));
   const Eigen::Matrix3d R = T_from.rotation.toRotationMatrix();
-  const Matrix6d Q = inputs.odometry_information.inverse();
+  const Matrix6d Q = inputs.sensors.OdometryInformation().inverse();
   Matrix6d B = Matrix6d::Zero();
   B.block<3, 3>(0, 0) = R;
   B.block<3, 3>(3, 3) = R;
-  // Depth (δp_z) and tilt (δθ_x, δθ_y) rows, whitened.
+  // Depth (δp_z) and tilt (δθ_x, δθ_y) rows, whitened (rows of zeros for a sensor the vehicle
+  // does not have: they inform nothing).
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(3, n);
-  H(0, offset + 2) = 1.0 / inputs.depth_sigma;
-  H(1, offset + 3) = 1.0 / inputs.attitude_sigma;
-  H(2, offset + 4) = 1.0 / inputs.attitude_sigma;
+  H(0, offset + 2) = std::sqrt(inputs.sensors.DepthInformation());
+  H(1, offset + 3) = H(2, offset + 4) = std::sqrt(inputs.sensors.AttitudeInformation()(0, 0));
   const Eigen::Vector3d step = total / steps;
   for (int k = 0; k < steps; ++k) {
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n);
@@ -50,6 +50,7 @@ Pose3 TravelStraight(const Pose3& T_from, const Eigen::Vector3d& to, const PdnIn
 StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(const CovarianceRecovery& covariance,
                                                    NodeId current, const std::vector<double>& path_lengths,
                                                    const LinkModel& link_model, const PdnInputs& inputs) {
+  OASIS_RETURN_IF_ERROR(inputs.sensors.Validate());
   const std::shared_ptr<const InformationSnapshot>& snapshot = covariance.snapshot();
   OASIS_ASSIGN_OR_RETURN(const int current_index, snapshot->IndexOf(current));
   for (const NodeId id : snapshot->node_ids()) {
@@ -98,7 +99,7 @@ StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(const CovarianceRecovery& cov
         CameraRegistrationFactor::Predict(T_target, T_virtual, inputs.T_v_c);
     if (!predicted.ok()) continue;
     OASIS_ASSIGN_OR_RETURN(const CameraRegistrationFactor factor,
-                           CameraRegistrationFactor::Create(*predicted, inputs.registration_information,
+                           CameraRegistrationFactor::Create(*predicted, inputs.sensors.RegistrationInformation(),
                                                             inputs.T_v_c));
     Eigen::Matrix<double, 5, 6, Eigen::RowMajor> J_target, J_virtual;
     double residual[5];

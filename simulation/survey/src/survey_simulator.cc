@@ -408,13 +408,10 @@ Status SurveySimulator::Impl::PlanPdn(NodeId current, double uncertainty) {
   const CovarianceRecovery* covariance = *recovered;
   PdnInputs inputs;
   inputs.T_v_c = T_v_c_;
-  inputs.odometry_information = slam_.odometry_information();
+  inputs.sensors = scenario_.sensors;  // the map's model of them (SlamSession's)
   inputs.odometry_step_length = scenario_.keyframe_spacing;
-  inputs.registration_information = slam_.registration_information();
   inputs.min_path_gap = 2.0 * scenario_.footprint;
   inputs.min_baseline = kMinimumRegistrationBaseline;
-  inputs.depth_sigma = scenario_.sensors.depth_sigma;
-  inputs.attitude_sigma = scenario_.sensors.attitude_sigma;
   OASIS_ASSIGN_OR_RETURN(const std::optional<PdnChoice> choice,
                          ChoosePdnTarget(*covariance, current, path_lengths_, pdn_link_model_, inputs));
   VLOG(1) << "PDN at keyframe " << current << ": U " << uncertainty

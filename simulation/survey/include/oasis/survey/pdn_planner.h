@@ -20,16 +20,16 @@
 
 #include "oasis/core/covariance_recovery.h"
 #include "oasis/planning/link_model.h"
+#include "oasis/planning/sensor_model.h"
 
 namespace oasis::survey {
 
 struct PdnInputs {
   Pose3 T_v_c;
-  Matrix6d odometry_information;  // per odometry_step_length metres
+  // The vehicle's sensors as the map models them: odometry per odometry_step_length metres, the
+  // registration's noise, and the depth and roll/pitch every keyframe measures (σ 0: none).
+  SensorModel sensors;
   double odometry_step_length = 0.5;
-  Eigen::Matrix<double, 5, 5> registration_information;
-  double depth_sigma = 0.01;     // metres, > 0: the depth measured at every keyframe
-  double attitude_sigma = 0.002; // radians, > 0: roll and pitch measured at every keyframe
   double min_target_saliency = 0.5;  // "salient" keyframes: measured S_L at least this
   double min_path_gap = 0.0;         // targets at least this far back along the path, metres
   double min_baseline = 0.2;         // metres between the target and the registering pose
@@ -44,7 +44,8 @@ struct PdnChoice {
 
 // The best target, or nullopt when no target reduces the expected uncertainty. path_lengths[id]
 // is the path travelled when keyframe id was taken (InvalidArgument when a snapshot node has
-// none). Errors from the covariance recovery (a snapshot without gauge, an unknown current node).
+// none), or when inputs.sensors is invalid (naming the field). Errors from the covariance recovery
+// (a snapshot without gauge, an unknown current node).
 // `covariance` is the recovery of the snapshot to plan on (e.g. SlamSession::Covariance()).
 StatusOr<std::optional<PdnChoice>> ChoosePdnTarget(const CovarianceRecovery& covariance,
                                                    NodeId current, const std::vector<double>& path_lengths,
