@@ -35,7 +35,7 @@ if(TARGET oasis::rendered_survey)
     DEPS oasis::rendered_survey oasis::survey oasis::support gflags glog::glog)
   oasis_add_program(bench_tradeoff NO_INSTALL
     SOURCES survey/bench_tradeoff.cc survey/tradeoff_sweep.cc survey/tradeoff_report.cc
-    DEPS oasis::rendered_survey oasis::survey oasis::plot oasis::support gflags glog::glog)
+    DEPS oasis::rendered_survey oasis::survey oasis::support gflags glog::glog)
   oasis_add_program(bench_imagery NO_INSTALL
     SOURCES imagery/bench_imagery.cc
     DEPS oasis::rendered_survey oasis::support gflags glog::glog)

@@ -12,7 +12,7 @@ add_library(oasis_survey_simulator STATIC ${OASIS_SURVEY_SOURCES})
 add_library(oasis::survey ALIAS oasis_survey_simulator)
 target_include_directories(oasis_survey_simulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/survey/include)
 target_link_libraries(oasis_survey_simulator PUBLIC oasis::core oasis::planning oasis::plugins
-  oasis::support oasis::plot glog::glog)
+  oasis::support glog::glog)
 target_compile_options(oasis_survey_simulator PRIVATE -Wall -Wextra)
 
 # oasis::rendered_survey — rendered imagery for the simulator: a photograph textured onto the

@@ -66,9 +66,6 @@ if(TARGET bench_candidate_eval AND TARGET bench_planning_event)
     add_dependencies(oasis_bench_tradeoff_test bench_tradeoff)
   endif()
 endif()
-if(TARGET oasis::plot)
-  oasis_module_tests(plot oasis::plot opencv_imgcodecs opencv_imgproc opencv_core)
-endif()
 if(TARGET oasis::survey)
   oasis_module_tests(survey oasis::survey)
 endif()
@@ -83,4 +80,15 @@ if(TARGET oasis::rendered_survey)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake)
+endif()
+
+# ctest "DrawPictures": scripts/draw_pictures.py on oasis_compare's files (tests/pictures), when a
+# Python with matplotlib is found (cmake/OasisPicturePython.cmake).
+include(OasisPicturePython)
+oasis_find_picture_python()
+if(OASIS_PICTURE_PYTHON AND TARGET oasis_compare)
+  add_test(NAME DrawPictures
+    COMMAND ${OASIS_PICTURE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pictures/draw_pictures_test.py -v)
+  set_tests_properties(DrawPictures PROPERTIES LABELS pictures TIMEOUT 600
+    ENVIRONMENT "OASIS_BIN_DIR=$<TARGET_FILE_DIR:oasis_compare>;OASIS_SCRIPT=${PROJECT_SOURCE_DIR}/scripts/draw_pictures.py;OASIS_SCRATCH_DIR=${CMAKE_CURRENT_BINARY_DIR}/draw_pictures_test")
 endif()

@@ -32,7 +32,7 @@
 #include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
-#include "oasis/survey/survey_pictures.h"
+#include "oasis/survey/picture_data.h"
 #include "oasis/survey/survey_simulator.h"
 #include "oasis/support/program.h"
 

@@ -10,8 +10,8 @@
 //
 // Each strategy also runs the scenario's own setting (its "default" point) whether or not the
 // lists hold it. Prints the table of points and how the proposed front compares with PDN's and
-// DET's defaults; writes the JSON (--json, else DIR/tradeoff.json), DIR/tradeoff.png and
-// DIR/runs-K-of-N.csv, the runs themselves. With --shard=K/N only every N-th run is made (those
+// DET's defaults; writes the JSON (--json, else DIR/tradeoff.json), which
+// `scripts/draw_pictures.py tradeoff FILE` draws, and DIR/runs-K-of-N.csv, the runs themselves. With --shard=K/N only every N-th run is made (those
 // with index K−1 modulo N) and only the run file is written; --merge joins the run files of all
 // N shards (found in the DIRs given) into the report the unsharded sweep makes: equal to it but
 // for the measured CPU seconds (tests/benchmarks/bench_tradeoff_test.cc). docs/tradeoff.md shows
@@ -50,7 +50,7 @@ DEFINE_double(budget_ms, 0.0, "time cap per planning event, ms (0: none, determi
 DEFINE_int32(jobs, 0, "runs in parallel (0: one per core)");
 DEFINE_string(shard, "1/1", "K/N: make only the runs with index K-1 modulo N");
 DEFINE_bool(merge, false, "join the run files of the directories given after the flags");
-DEFINE_string(out, "", "directory for the run file, tradeoff.png and (without --json) tradeoff.json");
+DEFINE_string(out, "", "directory for the run file and (without --json) tradeoff.json");
 DEFINE_string(json, "", "write the report's JSON here (default DIR/tradeoff.json)");
 
 namespace oasis::benchmarks {
@@ -69,7 +69,7 @@ std::string RunFileName(const Shard& shard) {
   return "runs-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".csv";
 }
 
-// The table, the JSON and the picture of a whole sweep.
+// The table and the JSON of a whole sweep.
 int Report(const SweepHeader& header, const std::vector<TradeoffRun>& runs, const std::string& out) {
   const auto points = SummarizePoints(header, runs);
   if (!points.ok()) return FailProgram(1, points.status());
@@ -80,9 +80,8 @@ int Report(const SweepHeader& header, const std::vector<TradeoffRun>& runs, cons
   if (const Status written = WriteFileAtomically(json_path, TradeoffJson(header, *points)); !written.ok()) {
     return FailProgram(1, written);
   }
-  const std::string picture = (fs::path(out) / "tradeoff.png").string();
-  if (const Status drawn = WriteTradeoffPicture(header, *points, picture); !drawn.ok()) return FailProgram(1, drawn);
-  std::printf("wrote %s and %s\n", json_path.c_str(), picture.c_str());
+  std::printf("wrote %s; draw the fronts with: python3 scripts/draw_pictures.py tradeoff %s\n", json_path.c_str(),
+              json_path.c_str());
   return 0;
 }
 

@@ -6,7 +6,6 @@
 #include <map>
 
 #include "oasis/support/json_writer.h"
-#include "oasis/plot/figure.h"
 #include "oasis/survey/survey_output.h"
 
 namespace oasis::benchmarks {
@@ -189,37 +188,6 @@ std::string TradeoffTable(const std::vector<TradeoffPointResult>& points) {
     text += line;
   }
   return text;
-}
-
-Status WriteTradeoffPicture(const SweepHeader& header, const std::vector<TradeoffPointResult>& points,
-                            const std::string& path) {
-  plot::Figure figure(900, 600);
-  figure.SetTitle(header.scenario + ": mean U/U_upper against path length (medians over " +
-                  std::to_string(header.seeds.size()) + " seeds; ringed: default settings)");
-  figure.SetXLabel("path length (m)").SetYLabel("mean U / U_upper while exploring");
-  // Rings first (a black disc under a white one), so each strategy's own marker shows inside.
-  std::vector<double> default_x, default_y;
-  for (const TradeoffPointResult& p : points) {
-    if (!p.is_default) continue;
-    default_x.push_back(p.path_length_m);
-    default_y.push_back(p.exploration_mean_uncertainty_fraction);
-  }
-  figure.AddPoints("default", default_x, default_y, plot::kBlack, 8);
-  figure.AddPoints("", default_x, default_y, plot::Color{255, 255, 255}, 6);
-  int series = 0;
-  for (const char* strategy : kStrategies) {
-    const std::vector<const TradeoffPointResult*> front = FrontOf(points, strategy);
-    if (front.empty()) continue;
-    std::vector<double> x, y;
-    for (const TradeoffPointResult* p : front) {
-      x.push_back(p->path_length_m);
-      y.push_back(p->exploration_mean_uncertainty_fraction);
-    }
-    const plot::Color color = plot::SeriesColor(series++);
-    figure.AddLine(strategy, x, y, color, 2);
-    figure.AddPoints("", x, y, color, 4);
-  }
-  return figure.WritePng(path);
 }
 
 }  // namespace oasis::benchmarks

@@ -1,5 +1,5 @@
 // The report of a bench_tradeoff sweep, from its runs (all shards'): per point the medians over the
-// paired seeds and the CPU time; the JSON, a table, the picture of the fronts, and how the proposed
+// paired seeds and the CPU time; the JSON, a table and how the proposed
 // front compares with the baselines' default points.
 #pragma once
 
@@ -38,9 +38,5 @@ std::string TradeoffJson(const SweepHeader& header, const std::vector<TradeoffPo
 // U at PDN's and at DET's default path length (linear between its points, sorted by length)
 // over theirs, and any baseline point both shorter and lower than the proposed default by 2 %.
 std::string TradeoffTable(const std::vector<TradeoffPointResult>& points);
-
-// Mean U/U_upper against path length, one front per strategy, the default points ringed.
-Status WriteTradeoffPicture(const SweepHeader& header, const std::vector<TradeoffPointResult>& points,
-                            const std::string& path);
 
 }  // namespace oasis::benchmarks

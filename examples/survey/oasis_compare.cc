@@ -5,8 +5,9 @@
 //
 // Prints a table of medians (path length, mean and max U/U_upper while exploring, final U/U_upper,
 // loop closures, revisits) and writes DIR/compare.json ({"strategies": {NAME: {"median": {…},
-// "runs": […]}}}), DIR/uncertainty_comparison.png (the first seed's run of each strategy) and
-// each run's own files in DIR/<strategy>-seed<K>/ (as oasis_survey --out). Runs go on
+// "runs": […]}}}) and each run's own files in DIR/<strategy>-seed<K>/ (as oasis_survey --out);
+// `scripts/draw_pictures.py compare DIR` draws every run's pictures and the first seed's
+// uncertainty curves of every strategy in one (DIR/uncertainty_comparison.png). Runs go on
 // --jobs threads. With --imagery=rendered every run takes its saliency and registrations from
 // rendered images (imagery_flags.h); DIR/texture.png is then the surface they are rendered from,
 // and a second table gives the image costs and the loop closures' errors against the truth.
@@ -29,7 +30,7 @@
 #include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
-#include "oasis/survey/survey_pictures.h"
+#include "oasis/survey/picture_data.h"
 #include "oasis/survey/survey_simulator.h"
 #include "oasis/support/program.h"
 
@@ -37,7 +38,7 @@ DEFINE_string(scenario, "", "built-in scenario: basin-alternating, basin-band (d
 DEFINE_string(scenario_file, "", "a scenario file (docs/scenario_file.md) instead of --scenario");
 DEFINE_string(seeds, "1,2,3", "comma-separated seeds");
 DEFINE_string(strategies, "open-loop,det,pdn,proposed", "comma-separated strategies to run");
-DEFINE_string(out, "", "write compare.json, the comparison picture and every run's files here");
+DEFINE_string(out, "", "write compare.json and every run's files (with the pictures' data) here");
 DEFINE_int32(jobs, 0, "runs in parallel (0: one per core)");
 DEFINE_int32(iterations, -1, "RRG iterations per planning event at most (default: the scenario's)");
 DEFINE_double(budget_ms, -1.0,
@@ -170,20 +171,16 @@ int main(int argc, char** argv) {
               cap.c_str(), oasis::ReducedPathEvaluator::KernelName());
   std::printf("%-10s %10s %10s %10s %10s %8s %8s %12s %8s\n", "strategy", "path (m)", "mean U/Uu",
               "max U/Uu", "final U/Uu", "loops", "revisits", "pred. U err", "wall s");
-  std::vector<const SurveyResult*> first_runs;
   for (Strategy strategy : strategies) {
     std::vector<SurveySummary> summaries;
     std::vector<double> prediction_errors;
     std::vector<double> wall_seconds;
-    const SurveyResult* first = nullptr;
     for (const Run& run : runs) {
       if (run.strategy != strategy) continue;
       summaries.push_back(run.result->Summarize());
       prediction_errors.push_back(ComputePredictionErrors(*run.result).median_uncertainty_relative_error);
       wall_seconds.push_back(run.result->wall_seconds);
-      if (first == nullptr) first = &*run.result;  // runs are in seed order: the first seed's
     }
-    first_runs.push_back(first);
     const SurveySummary median = MedianSummary(summaries);
     const double prediction = Median(prediction_errors);  // NaN without resolved events
     const double wall = Median(wall_seconds);  // one run's, while the others shared the machine
@@ -221,24 +218,20 @@ int main(int argc, char** argv) {
                                   .string();
       oasis::Status written = WriteSurveyFiles(*runs[i].result, dir);
       if (written.ok()) {
-        written = WriteSurveyPictures(*runs[i].result, simulators[i]->world(), *simulators[i]->final_saliency(), dir);
+        written = WritePictureData(*runs[i].result, simulators[i]->world(), *simulators[i]->final_saliency(), dir);
       }
       if (!written.ok()) return FailProgram(2, written);
     }
     const std::string json_path = (std::filesystem::path(FLAGS_out) / "compare.json").string();
-    const std::string picture = (std::filesystem::path(FLAGS_out) / "uncertainty_comparison.png").string();
     oasis::Status written = json.WriteFile(json_path);
-    if (written.ok()) {
-      written = WriteUncertaintyComparison(first_runs, scenario->name + ": uncertainty, seed " +
-                                                           std::to_string(seeds.front()), picture);
-    }
     if (written.ok() && imagery->renderer != nullptr) {
       written = oasis::rendered_survey::WriteTexturePicture(
           *imagery->renderer, (std::filesystem::path(FLAGS_out) / "texture.png").string());
     }
     if (!written.ok()) return FailProgram(2, written);
-    std::printf("\nwrote %s, %s and each run's files in %s/<strategy>-seed<K>/\n", json_path.c_str(),
-                picture.c_str(), FLAGS_out.c_str());
+    std::printf("\nwrote %s and each run's files in %s/<strategy>-seed<K>/; draw the pictures with: "
+                "python3 scripts/draw_pictures.py compare %s\n",
+                json_path.c_str(), FLAGS_out.c_str(), FLAGS_out.c_str());
   }
   return 0;
 }

@@ -4,7 +4,7 @@
 //                [--imagery=synthetic|rendered [--texture=IMG|generated] [--lighting_change=L]]
 //
 // Prints the summary; --out writes DIR/summary.json, trajectory.csv, uncertainty.csv and the
-// pictures (trajectory_top.png, trajectory_time.png, uncertainty.png, saliency.png). Exit codes:
+// pictures' data (picture_data.h), which `scripts/draw_pictures.py survey DIR` draws. Exit codes:
 // 0 ok, 1 bad input, 2 simulation failure. README.md in this folder describes the scenarios.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
@@ -15,7 +15,7 @@
 #include "oasis/rendered_survey/imagery_flags.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
-#include "oasis/survey/survey_pictures.h"
+#include "oasis/survey/picture_data.h"
 #include "oasis/survey/survey_simulator.h"
 #include "oasis/support/program.h"
 
@@ -71,11 +71,10 @@ int main(int argc, char** argv) {
   }
   if (!FLAGS_out.empty()) {
     oasis::Status written = WriteSurveyFiles(*result, FLAGS_out);
-    if (written.ok()) written = WriteSurveyPictures(*result, (*simulator)->world(), *(*simulator)->final_saliency(), FLAGS_out);
+    if (written.ok()) written = WritePictureData(*result, (*simulator)->world(), *(*simulator)->final_saliency(), FLAGS_out);
     if (!written.ok()) return FailProgram(2, written);
-    std::printf("wrote %s/{summary.json,trajectory.csv,uncertainty.csv,trajectory_top.png,trajectory_time.png,"
-                "uncertainty.png,saliency.png%s}\n", FLAGS_out.c_str(),
-                result->link_reliability.empty() ? "" : ",link_reliability.png");
+    std::printf("wrote %s/{summary.json,trajectory.csv,uncertainty.csv} and the pictures' data; draw the pictures "
+                "with: python3 scripts/draw_pictures.py survey %s\n", FLAGS_out.c_str(), FLAGS_out.c_str());
   }
   return 0;
 }

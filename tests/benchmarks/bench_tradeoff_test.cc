@@ -61,7 +61,6 @@ TEST(BenchTradeoffTest, ShardsMergeIntoTheUnshardedReport) {
   const ProgramRun unsharded = testing::RunProgram("bench_tradeoff", SweepFlags(scenario) + " --out=" + whole);
   ASSERT_EQ(unsharded.exit_code, 0) << unsharded.output;
   const nlohmann::json report = testing::ParseJson(testing::ReadFile(whole + "/tradeoff.json"));
-  EXPECT_TRUE(testing::FileExists(whole + "/tradeoff.png"));
   EXPECT_TRUE(testing::FileExists(whole + "/runs-1-of-1.csv"));
   // 1 open-loop + 2 DET (1 and the default 2) + 2 PDN + 2 proposed (0.5 and the default 0.9).
   const std::map<std::string, bool> expected = {

@@ -81,7 +81,7 @@ TEST(OasisSurveyTest, CompareWritesEveryStrategysMedians) {
     EXPECT_TRUE(testing::JsonAt(json, "/strategies/" + strategy + "/median").is_object());
     EXPECT_EQ(testing::JsonAt(json, "/strategies/" + strategy + "/runs").size(), 2u);
   }
-  EXPECT_TRUE(testing::FileExists(out + "/uncertainty_comparison.png"));
+  EXPECT_TRUE(testing::FileExists(out + "/pdn-seed1/saliency_map.csv"));
   EXPECT_TRUE(testing::FileExists(out + "/proposed-seed2/summary.json"));
   EXPECT_NE(run.output.find("proposed"), std::string::npos) << run.output;
 }

@@ -6,10 +6,15 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <sstream>
+#include <string_view>
+#include <utility>
 
 #include "oasis/survey/nominal_policy.h"
+#include "oasis/base/number_text.h"
+#include "oasis/survey/picture_data.h"
 #include "oasis/survey/survey_output.h"
-#include "oasis/survey/survey_pictures.h"
 #include "oasis/survey/survey_simulator.h"
 #include "testing/numeric_jacobian.h"
 #include "testing/program.h"
@@ -176,16 +181,16 @@ TEST(SurveySimulatorTest, TheLinkOracleReachesThePlanner) {
   EXPECT_NE(oracle_expected, learned_expected);
 }
 
-TEST(SurveySimulatorTest, WritesTheSummaryTablesAndPictures) {
+TEST(SurveySimulatorTest, WritesTheSummaryTablesAndPictureData) {
   const Scenario scenario = SmallScenario();
   auto simulator = ValueOrDie(SurveySimulator::Create(scenario, Strategy::kProposed, 1));
   const SurveyResult result = ValueOrDie(simulator->Run());
   const std::string dir = testing::ScratchFile("survey_simulator_test_", "out");
   std::filesystem::remove_all(dir);
   ASSERT_TRUE(WriteSurveyFiles(result, dir).ok());
-  ASSERT_TRUE(WriteSurveyPictures(result, simulator->world(), *simulator->final_saliency(), dir).ok());
-  for (const char* file : {"summary.json", "trajectory.csv", "uncertainty.csv", "trajectory_top.png",
-                           "trajectory_time.png", "uncertainty.png", "saliency.png"}) {
+  ASSERT_TRUE(WritePictureData(result, simulator->world(), *simulator->final_saliency(), dir).ok());
+  for (const char* file : {"summary.json", "trajectory.csv", "uncertainty.csv", "track.csv", "loop_closures.csv",
+                           "saliency_map.csv", "pictures.json"}) {
     EXPECT_TRUE(testing::FileExists(dir + "/" + file)) << file;
   }
   const nlohmann::json summary = testing::ParseJson(testing::ReadFile(dir + "/summary.json"));
@@ -267,6 +272,86 @@ TEST(SurveySimulatorTest, HullSurveyRunsInItsVerticalPlane) {
     EXPECT_NEAR(k.true_position.y(), -scenario.standoff, 0.3) << "keyframe " << k.id;
     EXPECT_LE(k.true_position.z(), -scenario.depth + 0.3);
   }
+}
+
+// The rows of a CSV text after its header (checked), each split at commas.
+std::vector<std::vector<std::string>> CsvRows(const std::string& text, const std::string& header) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, header);
+  while (std::getline(lines, line)) {
+    std::vector<std::string> row;
+    for (std::string_view item : SplitList(line)) row.emplace_back(item);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+double Number(const std::string& text) {
+  const std::optional<double> number = ParseNumber(text);
+  EXPECT_TRUE(number.has_value()) << "'" << text << "'";
+  return number.value_or(std::nan(""));
+}
+
+TEST(SurveySimulatorTest, PictureDataIsInTheMapsCoordinates) {
+  const Scenario scenario = SmallScenario();
+  auto simulator = ValueOrDie(SurveySimulator::Create(scenario, Strategy::kProposed, 1));
+  const SurveyResult result = ValueOrDie(simulator->Run());
+  const World& world = simulator->world();
+
+  const auto track = CsvRows(TrackCsv(result, world),
+                             "id,time_s,path_length_m,mode,true_map_x,true_map_y,final_map_x,final_map_y,true_v");
+  ASSERT_EQ(track.size(), result.keyframes.size());
+  for (size_t k = 0; k < track.size(); k += 7) {
+    const KeyframeRecord& keyframe = result.keyframes[k];
+    ASSERT_EQ(track[k].size(), 9u);
+    EXPECT_EQ(Number(track[k][0]), keyframe.id);
+    EXPECT_EQ(track[k][3], ToString(keyframe.mode));
+    const Eigen::Vector2d truth = world.MapOf(keyframe.true_position);
+    const Eigen::Vector2d estimate = world.MapOf(keyframe.final_estimate);
+    EXPECT_NEAR(Number(track[k][4]), truth.x(), 1e-8);
+    EXPECT_NEAR(Number(track[k][5]), truth.y(), 1e-8);
+    EXPECT_NEAR(Number(track[k][6]), estimate.x(), 1e-8);
+    EXPECT_NEAR(Number(track[k][7]), estimate.y(), 1e-8);
+    EXPECT_NEAR(Number(track[k][8]), world.ChartOf(keyframe.true_position).y(), 1e-8);
+  }
+
+  const auto closures = CsvRows(LoopClosuresCsv(result), "target,current,false_match,rejected");
+  const auto successes = std::count_if(result.registrations.begin(), result.registrations.end(),
+                                       [](const RegistrationRecord& r) { return r.success; });
+  ASSERT_GT(successes, 0);
+  EXPECT_EQ(static_cast<long>(closures.size()), successes);
+
+  // Every cell of the grid once, row by row; the true saliency is the world's at the cell centre.
+  const MapGrid grid = PictureMapGrid(world);
+  const auto cells = CsvRows(ValueOrDie(SaliencyMapCsv(world, *simulator->final_saliency())),
+                             "map_x,map_y,true_saliency,predicted_saliency");
+  ASSERT_EQ(cells.size(), static_cast<size_t>(grid.nx) * grid.ny);
+  for (size_t k = 0; k < cells.size(); k += 97) {
+    const int i = static_cast<int>(k) % grid.nx, j = static_cast<int>(k) / grid.nx;
+    EXPECT_NEAR(Number(cells[k][0]), grid.Centre(i, j).x(), 1e-9);
+    EXPECT_NEAR(Number(cells[k][1]), grid.Centre(i, j).y(), 1e-9);
+    const Eigen::Vector2d chart = world.ChartOf(world.PositionOnMap(grid.Centre(i, j)));
+    EXPECT_NEAR(Number(cells[k][2]), world.TrueSaliency(chart.x(), chart.y()), 1e-9);
+    EXPECT_GE(Number(cells[k][3]), 0.0);
+    EXPECT_LE(Number(cells[k][3]), 1.0);
+  }
+  // The grid covers the chart with its margin: the chart's corners are inside it.
+  for (const auto& [u, v] : {std::pair{0.0, 0.0}, std::pair{scenario.length_u, scenario.length_v}}) {
+    const Eigen::Vector2d corner = world.MapOf(world.PositionAt(u, v));
+    EXPECT_GT(corner.x(), grid.x0);
+    EXPECT_LT(corner.x(), grid.x0 + grid.nx * grid.cell);
+    EXPECT_GT(corner.y(), grid.y0);
+    EXPECT_LT(corner.y(), grid.y0 + grid.ny * grid.cell);
+  }
+
+  const nlohmann::json pictures = testing::ParseJson(PicturesJson(result, world));
+  EXPECT_EQ(testing::JsonNumber(pictures, "/map_cells/0"), grid.nx);
+  EXPECT_EQ(testing::JsonNumber(pictures, "/map_cells/1"), grid.ny);
+  EXPECT_EQ(testing::JsonAt(pictures, "/map_x_label"), world.MapLabel(0));
+  EXPECT_EQ(testing::JsonNumber(pictures, "/reliability_min_attempts"), kReliabilityMinAttempts);
 }
 
 }  // namespace

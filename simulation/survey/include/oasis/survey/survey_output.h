@@ -1,5 +1,5 @@
 // The files a simulated survey writes (oasis_survey --out=DIR): summary.json, trajectory.csv,
-// uncertainty.csv. Pictures: survey_pictures.h.
+// uncertainty.csv. The pictures' data: picture_data.h.
 #pragma once
 
 #include <string>

@@ -1,0 +1,26 @@
+# OASIS_PICTURE_PYTHON: a Python 3 interpreter that imports matplotlib (scripts/draw_pictures.py),
+# or empty. Tried in order: the Python3 CMake finds, then Debian's /usr/bin/python3 (a pyenv or
+# virtualenv python3 first on PATH often lacks Debian's python3-matplotlib).
+function(oasis_find_picture_python)
+  if(DEFINED CACHE{OASIS_PICTURE_PYTHON})
+    return()
+  endif()
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  set(chosen "")
+  foreach(candidate IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
+    if(candidate AND EXISTS "${candidate}")
+      execute_process(COMMAND "${candidate}" -c "import matplotlib, numpy"
+        RESULT_VARIABLE failed OUTPUT_QUIET ERROR_QUIET)
+      if(NOT failed)
+        set(chosen "${candidate}")
+        break()
+      endif()
+    endif()
+  endforeach()
+  if(chosen)
+    message(STATUS "oasis: pictures drawn with ${chosen} (matplotlib)")
+  else()
+    message(STATUS "oasis: no Python 3 with matplotlib (Debian: python3-matplotlib); the picture test is skipped")
+  endif()
+  set(OASIS_PICTURE_PYTHON "${chosen}" CACHE FILEPATH "Python 3 with matplotlib, for scripts/draw_pictures.py")
+endfunction()
