@@ -360,8 +360,8 @@ def main(argv):
     except InputError as e:
         print(f"draw_pictures: {e}", file=sys.stderr)
         return 1
-    where = sorted({os.path.dirname(path) or "." for path in drawn})
-    print(f"draw_pictures: drew {len(drawn)} picture{'s' if len(drawn) != 1 else ''} in {', '.join(where)}")
+    where = os.path.commonpath([os.path.dirname(os.path.abspath(path)) for path in drawn]) if drawn else "-"
+    print(f"draw_pictures: drew {len(drawn)} picture{'s' if len(drawn) != 1 else ''} in {os.path.relpath(where)}")
     return 0
 
 
