@@ -83,12 +83,25 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake)
 endif()
 
 # ctest "DrawPictures": scripts/draw_pictures.py on oasis_compare's files (tests/pictures), when a
-# Python with matplotlib is found (cmake/OasisPicturePython.cmake).
-include(OasisPicturePython)
+# Python with matplotlib is found (cmake/OasisPython.cmake).
+include(OasisPython)
 oasis_find_picture_python()
 if(OASIS_PICTURE_PYTHON AND TARGET oasis_compare)
   add_test(NAME DrawPictures
     COMMAND ${OASIS_PICTURE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pictures/draw_pictures_test.py -v)
   set_tests_properties(DrawPictures PROPERTIES LABELS pictures TIMEOUT 600
     ENVIRONMENT "OASIS_BIN_DIR=$<TARGET_FILE_DIR:oasis_compare>;OASIS_SCRIPT=${PROJECT_SOURCE_DIR}/scripts/draw_pictures.py;OASIS_SCRATCH_DIR=${CMAKE_CURRENT_BINARY_DIR}/draw_pictures_test")
+endif()
+
+# ctest "PythonBindings": the module oasis (python/) from Python (tests/python), with a C++ program
+# of reference marginals beside it.
+if(TARGET oasis_python)
+  add_executable(oasis_marginals_reference python/marginals_reference.cc)
+  target_link_libraries(oasis_marginals_reference PRIVATE oasis::core)
+  add_dependencies(oasis_python oasis_marginals_reference)
+  add_test(NAME PythonBindings
+    COMMAND ${Python3_EXECUTABLE} -m unittest -v test_oasis
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(PythonBindings PROPERTIES LABELS python TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OASIS_BIN_DIR=${PROJECT_BINARY_DIR}/bin;OASIS_SOURCE_DIR=${PROJECT_SOURCE_DIR};OASIS_SCRATCH_DIR=${CMAKE_CURRENT_BINARY_DIR}/python_test;OPENBLAS_NUM_THREADS=1")
 endif()
