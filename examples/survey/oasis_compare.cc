@@ -15,22 +15,17 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
-#include <mutex>
-#include <sstream>
 #include <thread>
 
-#include "oasis/support/json_writer.h"
 #include "oasis/support/flag_lists.h"
 #include "oasis/planning/reduced_path_evaluator.h"
 #include "oasis/rendered_survey/imagery_flags.h"
+#include "oasis/survey/comparison.h"
 #include "oasis/survey/scenario_choice.h"
 #include "oasis/survey/survey_output.h"
-#include "oasis/survey/picture_data.h"
 #include "oasis/survey/survey_simulator.h"
 #include "oasis/support/program.h"
 
@@ -50,25 +45,18 @@ namespace {
 
 using namespace oasis::survey;
 
-
-struct Run {
-  Strategy strategy;
-  unsigned seed;
-  oasis::StatusOr<SurveyResult> result = oasis::InternalError("not run");
-};
-
 // Rendered imagery: what the images cost and how good the loop closures were, per strategy.
-void PrintImageryCosts(const std::vector<Run>& runs, const std::vector<Strategy>& strategies) {
+void PrintImageryCosts(const std::vector<ComparisonRun>& runs, const std::vector<Strategy>& strategies) {
   std::printf("\nrendered imagery, all seeds: %-10s %8s %12s %10s %12s %12s %12s %8s\n", "strategy", "images",
               "ms/image", "register", "ms/register", "bearing err", "rot. err", "off>3/1");
   for (Strategy strategy : strategies) {
     ImageryTimings total;
     std::vector<double> bearing, rotation;
     int false_matches = 0;
-    for (const Run& run : runs) {
+    for (const ComparisonRun& run : runs) {
       if (run.strategy != strategy) continue;
-      total += run.result->imagery_timings;
-      const SurveySummary s = run.result->Summarize();
+      total += run.result.imagery_timings;
+      const SurveySummary s = run.result.Summarize();
       bearing.push_back(s.median_bearing_error);
       rotation.push_back(s.median_rotation_error);
       false_matches += s.false_loop_closures;
@@ -108,60 +96,22 @@ int main(int argc, char** argv) {
   const auto imagery = oasis::rendered_survey::ImageryFromFlags(&*scenario);
   if (!imagery.ok()) return FailProgram(1, imagery.status());
 
-  // Proposed runs first: they take longest, so the threads finish together.
-  std::vector<Run> runs;
-  for (auto it = strategies.rbegin(); it != strategies.rend(); ++it) {
-    for (unsigned seed : seeds) runs.push_back({*it, seed});
-  }
   const int jobs = FLAGS_jobs > 0 ? FLAGS_jobs : std::max(1u, std::thread::hardware_concurrency());
-  oasis::rendered_survey::ShareCoresWithParallelRuns(std::min<int>(jobs, static_cast<int>(runs.size())));
-  std::atomic<size_t> next{0};
-  std::atomic<int> done{0};
-  std::mutex print;
-  std::vector<std::unique_ptr<SurveySimulator>> simulators(runs.size());
-  const auto worker = [&] {
-    for (size_t i = next++; i < runs.size(); i = next++) {
-      auto simulator = SurveySimulator::Create(*scenario, runs[i].strategy, runs[i].seed,
-                                               imagery->Make(runs[i].seed));
-      if (simulator.ok()) {
-        runs[i].result = (*simulator)->Run();
-        simulators[i] = std::move(*simulator);
-      } else {
-        runs[i].result = simulator.status();
-      }
-      std::lock_guard<std::mutex> lock(print);
-      const int finished = ++done;
-      if (runs[i].result.ok()) {
-        const SurveySummary s = runs[i].result->Summarize();
-        std::fprintf(stderr, "  [%d/%zu] %s seed %u: path %.1f m, mean U/U_upper %.2f, %.1f s\n", finished,
-                     runs.size(), ToString(runs[i].strategy), runs[i].seed, s.path_length_m,
-                     s.exploration_mean_uncertainty_fraction, runs[i].result->wall_seconds);
-      } else {
-        std::fprintf(stderr, "  [%d/%zu] %s seed %u: failed\n", finished, runs.size(),
-                     ToString(runs[i].strategy), runs[i].seed);
-      }
-    }
-  };
-  std::fprintf(stderr, "oasis_compare: %s, %s, %zu runs on %d threads\n", scenario->name.c_str(),
-               imagery->description.c_str(), runs.size(), jobs);
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-  for (std::thread& thread : threads) thread.join();
-  for (const Run& run : runs) {
-    if (!run.result.ok()) {
-      return FailProgram(2, run.result.status().WithContext(std::string(ToString(run.strategy)) + " seed " +
-                                                     std::to_string(run.seed)));
-    }
-  }
+  const int total_runs = static_cast<int>(strategies.size() * seeds.size());
+  oasis::rendered_survey::ShareCoresWithParallelRuns(std::min(jobs, total_runs));
+  std::fprintf(stderr, "oasis_compare: %s, %s, %d runs on %d threads\n", scenario->name.c_str(),
+               imagery->description.c_str(), total_runs, jobs);
+  const auto runs_or = RunComparison(
+      *scenario, strategies, seeds, jobs, [&](unsigned seed) { return imagery->Make(seed); },
+      [](const ComparisonRun& run, int finished, int total) {
+        const SurveySummary s = run.result.Summarize();
+        std::fprintf(stderr, "  [%d/%d] %s seed %u: path %.1f m, mean U/U_upper %.2f, %.1f s\n", finished, total,
+                     ToString(run.strategy), run.seed, s.path_length_m, s.exploration_mean_uncertainty_fraction,
+                     run.result.wall_seconds);
+      });
+  if (!runs_or.ok()) return FailProgram(2, runs_or.status());
+  const std::vector<ComparisonRun>& runs = *runs_or;
 
-  oasis::JsonWriter json;
-  json.BeginObject().Key("scenario").String(scenario->name).Key("threshold_m_rad").Double(scenario->uncertainty_threshold);
-  json.Key("imagery").String(imagery->description);
-  json.Key("iterations").Int(scenario->active_slam.iterations).Key("budget_ms").Double(scenario->active_slam.budget_ms);
-  json.Key("evaluator_kernels").String(oasis::ReducedPathEvaluator::KernelName());
-  json.Key("seeds").BeginArray();
-  for (unsigned seed : seeds) json.Int(seed);
-  json.EndArray().Key("strategies").BeginObject();
   const std::string cap = scenario->active_slam.budget_ms > 0.0
                               ? "capped at " + std::to_string(std::lround(scenario->active_slam.budget_ms)) + " ms"
                               : "no time cap";
@@ -171,67 +121,27 @@ int main(int argc, char** argv) {
               cap.c_str(), oasis::ReducedPathEvaluator::KernelName());
   std::printf("%-10s %10s %10s %10s %10s %8s %8s %12s %8s\n", "strategy", "path (m)", "mean U/Uu",
               "max U/Uu", "final U/Uu", "loops", "revisits", "pred. U err", "wall s");
-  for (Strategy strategy : strategies) {
-    std::vector<SurveySummary> summaries;
-    std::vector<double> prediction_errors;
-    std::vector<double> wall_seconds;
-    for (const Run& run : runs) {
-      if (run.strategy != strategy) continue;
-      summaries.push_back(run.result->Summarize());
-      prediction_errors.push_back(ComputePredictionErrors(*run.result).median_uncertainty_relative_error);
-      wall_seconds.push_back(run.result->wall_seconds);
-    }
-    const SurveySummary median = MedianSummary(summaries);
-    const double prediction = Median(prediction_errors);  // NaN without resolved events
-    const double wall = Median(wall_seconds);  // one run's, while the others shared the machine
-    std::printf("%-10s %10.1f %10.2f %10.2f %10.2f %8d %8d %12s %8.1f\n", ToString(strategy),
+  for (const StrategyMedians& row : ComparisonMedians(runs, strategies)) {
+    const SurveySummary& median = row.median;
+    const double prediction = row.median_uncertainty_relative_error;  // NaN without resolved events
+    std::printf("%-10s %10.1f %10.2f %10.2f %10.2f %8d %8d %12s %8.1f\n", ToString(row.strategy),
                 median.path_length_m, median.exploration_mean_uncertainty_fraction,
                 median.exploration_max_uncertainty_fraction, median.final_uncertainty_fraction,
                 median.loop_closures, median.revisits,
-                std::isfinite(prediction) ? std::to_string(prediction).substr(0, 5).c_str() : "-", wall);
-    json.Key(ToString(strategy)).BeginObject().Key("median").BeginObject();
-    WriteSummaryFields(median, &json);
-    json.Key("median_uncertainty_relative_error").Double(prediction);
-    json.Key("wall_seconds").Double(wall);
-    json.EndObject().Key("runs").BeginArray();
-    for (const Run& run : runs) {
-      if (run.strategy != strategy) continue;
-      const PredictionErrors errors = ComputePredictionErrors(*run.result);
-      json.BeginObject().Key("seed").Int(run.seed);
-      WriteSummaryFields(run.result->Summarize(), &json);
-      json.Key("planning_events").Int(static_cast<long>(run.result->planning_events.size()));
-      json.Key("median_uncertainty_relative_error").Double(errors.median_uncertainty_relative_error);
-      json.Key("median_length_relative_error").Double(errors.median_length_relative_error);
-      json.Key("wall_seconds").Double(run.result->wall_seconds);
-      WriteImageryField(*run.result, &json);
-      json.EndObject();
-    }
-    json.EndArray().EndObject();
+                std::isfinite(prediction) ? std::to_string(prediction).substr(0, 5).c_str() : "-", row.wall_seconds);
   }
-  json.EndObject().EndObject();
   if (imagery->renderer != nullptr) PrintImageryCosts(runs, strategies);
 
   if (!FLAGS_out.empty()) {
-    for (size_t i = 0; i < runs.size(); ++i) {
-      const std::string dir = (std::filesystem::path(FLAGS_out) /
-                               (std::string(ToString(runs[i].strategy)) + "-seed" + std::to_string(runs[i].seed)))
-                                  .string();
-      oasis::Status written = WriteSurveyFiles(*runs[i].result, dir);
-      if (written.ok()) {
-        written = WritePictureData(*runs[i].result, simulators[i]->world(), *simulators[i]->final_saliency(), dir);
-      }
-      if (!written.ok()) return FailProgram(2, written);
-    }
-    const std::string json_path = (std::filesystem::path(FLAGS_out) / "compare.json").string();
-    oasis::Status written = json.WriteFile(json_path);
+    oasis::Status written = WriteComparisonFiles(*scenario, imagery->description, seeds, strategies, runs, FLAGS_out);
     if (written.ok() && imagery->renderer != nullptr) {
       written = oasis::rendered_survey::WriteTexturePicture(
           *imagery->renderer, (std::filesystem::path(FLAGS_out) / "texture.png").string());
     }
     if (!written.ok()) return FailProgram(2, written);
-    std::printf("\nwrote %s and each run's files in %s/<strategy>-seed<K>/; draw the pictures with: "
+    std::printf("\nwrote %s/compare.json and each run's files in %s/<strategy>-seed<K>/; draw the pictures with: "
                 "python3 scripts/draw_pictures.py compare %s\n",
-                json_path.c_str(), FLAGS_out.c_str(), FLAGS_out.c_str());
+                FLAGS_out.c_str(), FLAGS_out.c_str(), FLAGS_out.c_str());
   }
   return 0;
 }

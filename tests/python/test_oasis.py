@@ -397,13 +397,19 @@ class PlannerTest(unittest.TestCase):
         self.assertRegex(result.stdout, r"action (explore|revisit): predicted U")
 
 
+def tiny_scenario(directory, extra=""):
+    """A 4 m × 1.2 m basin-band survey (seconds to simulate), as a scenario file in `directory`."""
+    path = os.path.join(directory, "tiny.scenario")
+    with open(path, "w") as f:
+        f.write("base = basin-band\nname = tiny\nlength_u = 4\nlength_v = 1.2\nbudget_ms = 0\n"
+                "uncertainty_threshold = 2e-5\n" + extra)
+    return path
+
+
 class SimulatorTest(unittest.TestCase):
     def test_a_survey_equals_oasis_surveys(self):
         directory = scratch("survey")
-        scenario = os.path.join(directory, "tiny.scenario")
-        with open(scenario, "w") as f:
-            f.write("base = basin-band\nname = tiny\nlength_u = 4\nlength_v = 1.2\nbudget_ms = 0\n"
-                    "iterations = 4\nuncertainty_threshold = 2e-5\n")
+        scenario = tiny_scenario(directory, "iterations = 4\n")
         self.assertIn("basin-band", oasis.builtin_scenarios())
         out = os.path.join(directory, "python")
         summary = oasis.run_survey(scenario_file=scenario, strategy="proposed", seed=2, out=out)
@@ -421,6 +427,31 @@ class SimulatorTest(unittest.TestCase):
         with open(os.path.join(out, "trajectory.csv")) as a, open(os.path.join(directory, "cpp", "trajectory.csv")) as b:
             self.assertEqual(a.read(), b.read())
         self.assertGreater(summary["planning_events"], 0)
+
+    def test_a_comparison_equals_oasis_compares(self):
+        directory = scratch("comparison")
+        scenario = tiny_scenario(directory)
+        out = os.path.join(directory, "python")
+        medians = oasis.run_comparison(scenario_file=scenario, strategies=["pdn", "proposed"], seeds=[1, 2],
+                                       planner={"iterations": 4}, out=out, jobs=2)
+        run("oasis_compare", f"--scenario_file={scenario}", "--strategies=pdn,proposed", "--seeds=1,2",
+            "--iterations=4", "--jobs=2", f"--out={os.path.join(directory, 'cpp')}")
+
+        def without_times(value):
+            if isinstance(value, dict):
+                return {k: without_times(v) for k, v in value.items() if "seconds" not in k}
+            if isinstance(value, list):
+                return [without_times(v) for v in value]
+            return value
+
+        with open(os.path.join(out, "compare.json")) as a, open(os.path.join(directory, "cpp", "compare.json")) as b:
+            python_report, cpp_report = json.load(a), json.load(b)
+        self.assertEqual(without_times(python_report), without_times(cpp_report))
+        self.assertEqual(medians["proposed"]["path_length_m"], cpp_report["strategies"]["proposed"]["median"]["path_length_m"])
+        self.assertEqual(sorted(medians), ["pdn", "proposed"])
+        self.assertTrue(os.path.isfile(os.path.join(out, "proposed-seed2", "saliency_map.csv")))
+        with self.assertRaisesRegex(ValueError, "at least one strategy and one seed"):
+            oasis.run_comparison(scenario="basin-band", seeds=[])
 
     def test_bad_input_raises_with_the_message(self):
         with self.assertRaisesRegex(ValueError, "'zigzag'"):

@@ -11,6 +11,7 @@
 #include "oasis/base/atomic_file.h"
 #include "oasis/imagery/image_saliency.h"
 #include "oasis/rendered_survey/rendered_imagery.h"
+#include "oasis/survey/comparison.h"
 
 DEFINE_string(imagery, "synthetic",
               "synthetic (the scenario's saliency map and registration model) or rendered (images "
@@ -56,7 +57,7 @@ StatusOr<ImageryChoice> ImageryFromFlags(survey::Scenario* scenario) {
         return InvalidArgumentError(std::string("--") + flag + " applies to --imagery=rendered only");
       }
     }
-    choice.description = "synthetic imagery (the scenario's saliency and registration models)";
+    choice.description = survey::kSyntheticImageryDescription;
     return choice;
   }
   if (FLAGS_imagery != "rendered") {
