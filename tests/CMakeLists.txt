@@ -95,13 +95,12 @@ endif()
 
 # ctest "PythonBindings": the module oasis (python/) from Python (tests/python), with a C++ program
 # of reference marginals beside it.
-if(TARGET oasis_python)
+if(TARGET oasis_python AND TARGET oasis_plan AND TARGET oasis_compare AND TARGET oasis_generate_graph)
   add_executable(oasis_marginals_reference python/marginals_reference.cc)
   target_link_libraries(oasis_marginals_reference PRIVATE oasis::core)
-  add_dependencies(oasis_python oasis_marginals_reference)
   add_test(NAME PythonBindings
     COMMAND ${Python3_EXECUTABLE} -m unittest -v test_oasis
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(PythonBindings PROPERTIES LABELS python TIMEOUT 900
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OASIS_BIN_DIR=${PROJECT_BINARY_DIR}/bin;OASIS_SOURCE_DIR=${PROJECT_SOURCE_DIR};OASIS_SCRATCH_DIR=${CMAKE_CURRENT_BINARY_DIR}/python_test;OPENBLAS_NUM_THREADS=1")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;OASIS_BIN_DIR=${PROJECT_BINARY_DIR}/bin;OASIS_SOURCE_DIR=${PROJECT_SOURCE_DIR};OASIS_SCRATCH_DIR=${CMAKE_CURRENT_BINARY_DIR}/python_test;OPENBLAS_NUM_THREADS=1")
 endif()

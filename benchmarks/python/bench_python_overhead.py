@@ -65,14 +65,11 @@ def main(argv):
 
     g = oasis.read_g2o(graph)
     g.optimize()
-    for line in open(saliency):
-        node, value = line.split(",")
-        g.set_metadata(int(node), oasis.NodeMetadata(local_saliency=float(value)))
+    for node, value in oasis.read_saliency_csv(saliency, g.node_ids):
+        g.set_metadata(node, oasis.NodeMetadata(local_saliency=value))
     snapshot = g.take_snapshot()
     current = g.node_ids[-1]
-    with open(lookahead) as f:
-        rows = [[float(x) for x in line.split(",")] for line in f if line[0].isdigit()]
-    poses = [oasis.Pose3(row[:3], row[3:]) for row in rows]
+    poses = oasis.read_lookahead_csv(lookahead, g.estimate(current))
     registry = oasis.PluginRegistry()
     registry.register_builtin_plugins()
     host = oasis.PluginHost()
@@ -90,7 +87,7 @@ def main(argv):
         inside.append(result.stats.setup_seconds + result.stats.total_seconds)
     o, i = statistics.median(outside), statistics.median(inside)
     print(f"ActiveSlamPlugin.plan, median of {args.repeats}: from Python {o * 1e3:.3f} ms, the planner's own clock "
-          f"{i * 1e3:.3f} ms (x{o / i:.3f}, +{(o - i) * 1e6:.0f} us: problem assembly, GIL release, result "
+          f"{i * 1e3:.3f} ms (x{o / i:.3f}, +{(o - i) * 1e6:.0f} us: problem assembly and result "
           f"conversion)")
     covariance = oasis.CovarianceRecovery(snapshot)
     count = 2000

@@ -32,7 +32,7 @@
 #include "oasis/planning/path_evaluator.h"
 #include "oasis/plugins/active_slam_plugin.h"
 #include "oasis/support/program.h"
-#include "plan_inputs.h"
+#include "oasis/support/plan_inputs.h"
 #include "settings_flags.h"
 
 // Inputs and output; the planner's settings are flags made from ActiveSlamSettings' keys

@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
 """Plans one active-SLAM planning event on a g2o pose graph from Python, as oasis_plan does.
 
-    PYTHONPATH=build/python python3 examples/python/plan_from_g2o.py --graph=F.g2o --saliency=S.csv \\
-        --lookahead=L.csv [--current=ID] [--optimize] [--iterations=K] [--budget_ms=N] \\
-        [--max_revisit_distance=D] [--seed=K] [--json=OUT.json]
+    PYTHONPATH=build/python python3 examples/python/plan_from_g2o.py --graph=F.g2o --saliency=S.csv \
+        --lookahead=L.csv [--current=ID] [--optimize] [--json=OUT.json] [--iterations=K] [--budget_ms=N] \
+        [--max_revisit_distance=D | --d_upper=D] [--seed=K] [any planner setting: --KEY=VALUE]
 
-The same inputs, defaults and output as oasis_plan (examples/plan/README.md): the graph's last
-vertex is the current keyframe unless --current names one; a g2o graph has no depth or attitude
-factors, so the planner's virtual poses get none either; the uncertainty threshold is 1.5 times
-the current keyframe's U. Prints the action, U and length, and --json writes oasis_plan's keys.
+The same inputs (read by the same code: oasis.read_saliency_csv, oasis.read_lookahead_csv),
+flags, defaults, output and exit codes as oasis_plan (examples/plan/README.md): every planner
+setting is a flag (oasis.ActiveSlamSettings.keys(); a bool as --KEY, --noKEY or --KEY=true); the
+graph's last vertex is the current keyframe unless --current names one; a g2o graph has no depth
+or attitude factors, so by default the planner's virtual poses get none either; the uncertainty
+threshold is 1.5 times the current keyframe's U unless given. Prints the action, U and length, and
+--json writes oasis_plan's keys. Exit codes: 0 ok, 1 bad input, 2 planning failure.
 """
 
 import argparse
@@ -16,120 +19,107 @@ import json
 import math
 import sys
 
-import numpy as np
-
 import oasis
 
 THRESHOLD_FACTOR = 1.5  # U_upper = 1.5 U(current), oasis_plan's "auto" threshold
+# Where oasis_plan's defaults differ from ActiveSlamSettings' (see the docstring).
+PROGRAM_DEFAULTS = {"depth_sigma": "0", "attitude_sigma": "0", "uncertainty_threshold": "auto"}
+EXIT_BAD_INPUT, EXIT_PLANNING_FAILURE = 1, 2
 
 
-def csv_rows(path, fields):
-    """The rows of a CSV file (a header line of non-numbers, blank lines and # comments skipped)
-    as (line number, fields as floats); ValueError naming the line otherwise."""
-    rows = []
-    with open(path, encoding="utf-8") as f:
-        for number, line in enumerate(f, start=1):
-            items = [item.strip() for item in line.strip().split(",")]
-            if not line.strip() or items[0].startswith("#"):
-                continue
-            try:
-                values = [float(item) for item in items]
-            except ValueError:
-                if not rows and not any(is_number(item) for item in items):
-                    continue  # the header
-                raise ValueError(f"{path}: line {number}: not numbers: {line.strip()!r}") from None
-            if len(values) not in fields:
-                raise ValueError(f"{path}: line {number}: {len(values)} fields, expected {' or '.join(map(str, fields))}")
-            rows.append((number, values))
-    if not rows:
-        raise ValueError(f"{path}: no values")
-    return rows
+class PlanningFailure(Exception):
+    """The inputs were valid but the event could not be planned (exit code 2)."""
 
 
-def is_number(text):
-    try:
-        float(text)
-        return True
-    except ValueError:
-        return False
-
-
-def lookahead_poses(path, start):
-    """The look-ahead poses; a point without a quaternion takes the current pose's rotation."""
-    poses = []
-    for _, values in csv_rows(path, (3, 7)):
-        rotation = values[3:] if len(values) == 7 else start.rotation
-        poses.append(oasis.Pose3(values[:3], np.asarray(rotation) / np.linalg.norm(rotation)))
-    return poses
-
-
-def plan_json(result, current, current_uncertainty, threshold):
-    """oasis_plan's JSON."""
-    points = lambda poses: [list(map(float, pose.translation)) for pose in poses]  # noqa: E731
-    stats = result.stats
-    return {
-        "action": result.action, "status": result.status, "current_node": current,
-        "current_uncertainty": current_uncertainty, "predicted_uncertainty": result.predicted_uncertainty,
-        "predicted_length_m": result.predicted_length, "predicted_cost": result.predicted_cost,
-        "revisit_distance_m": result.revisit_distance, "explore_uncertainty": result.explore_uncertainty,
-        "explore_cost": result.explore_cost, "expected_registrations": result.expected_registrations,
-        "threshold": threshold, "path": points(result.path), "revisit_path": points(result.revisit_path),
-        "stats": {"candidates_propagated": stats.candidates_propagated,
-                  "candidates_processed": stats.candidates_processed, "iterations": stats.iterations,
-                  "vertices": stats.vertices, "edges": stats.edges, "total_seconds": stats.total_seconds,
-                  "seconds_to_best": stats.seconds_to_best, "iterations_to_best": stats.iterations_to_best},
-    }
-
-
-def main(argv):
+def arguments(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--graph", required=True, help="g2o pose graph")
+    parser.add_argument("--graph", required=True, help="g2o pose graph (VERTEX_SE3:QUAT, EDGE_SE3:QUAT, FIX)")
     parser.add_argument("--saliency", required=True, help="CSV of node_id,saliency")
     parser.add_argument("--lookahead", required=True, help="CSV of x,y,z[,qx,qy,qz,qw]")
     parser.add_argument("--current", type=int, help="the current keyframe (default: the last vertex)")
     parser.add_argument("--optimize", action="store_true", help="optimize the graph before planning")
-    parser.add_argument("--iterations", type=int, default=0, help="RRG iterations (0: the time budget alone)")
-    parser.add_argument("--budget_ms", type=float, default=1000.0, help="time budget per event, ms (0: none)")
-    parser.add_argument("--max_revisit_distance", "--d_upper", type=float, default=40.0, help="d_upper, m")
-    parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--json", help="write the plan here")
-    args = parser.parse_args(argv)
+    settings = parser.add_argument_group("planner settings (ActiveSlamSettings)")
+    for key in oasis.ActiveSlamSettings.keys():
+        name, default = key["name"], PROGRAM_DEFAULTS.get(key["name"], key["default"])
+        flags = [f"--{name}"] + (["--d_upper"] if name == "max_revisit_distance" else [])
+        if key["is_bool"]:
+            settings.add_argument(*flags, dest=name, nargs="?", const="true", help=f"{key['doc']} (default {default})")
+            settings.add_argument(f"--no{name}", dest=name, action="store_const", const="false", help=argparse.SUPPRESS)
+        else:
+            settings.add_argument(*flags, dest=name, help=f"{key['doc']} (default {default})")
+    return parser.parse_args(argv)
+
+
+def plan_json(result, current, current_uncertainty, threshold):
+    """oasis_plan's JSON (NaN as null, as it writes it)."""
+    number = lambda x: x if math.isfinite(x) else None  # noqa: E731
+    points = lambda poses: [[float(v) for v in pose.translation] for pose in poses]  # noqa: E731
+    stats = result.stats
+    return {
+        "action": result.action, "status": result.status, "current_node": current,
+        "current_uncertainty": number(current_uncertainty),
+        "predicted_uncertainty": number(result.predicted_uncertainty),
+        "predicted_length_m": number(result.predicted_length), "predicted_cost": number(result.predicted_cost),
+        "revisit_distance_m": number(result.revisit_distance),
+        "explore_uncertainty": number(result.explore_uncertainty), "explore_cost": number(result.explore_cost),
+        "expected_registrations": number(result.expected_registrations), "threshold": number(threshold),
+        "path": points(result.path), "revisit_path": points(result.revisit_path),
+        "stats": {"candidates_propagated": stats.candidates_propagated,
+                  "candidates_processed": stats.candidates_processed, "iterations": stats.iterations,
+                  "vertices": stats.vertices, "edges": stats.edges, "total_seconds": number(stats.total_seconds),
+                  "seconds_to_best": number(stats.seconds_to_best), "iterations_to_best": stats.iterations_to_best},
+    }
+
+
+def main(argv):
+    args = arguments(argv)
+    given = {key["name"]: getattr(args, key["name"]) for key in oasis.ActiveSlamSettings.keys()
+             if getattr(args, key["name"]) is not None}
+    values = {**PROGRAM_DEFAULTS, **given}
+    auto_threshold = values["uncertainty_threshold"] == "auto"
+    if auto_threshold:
+        del values["uncertainty_threshold"]  # the default stands in until the current U is known
+    settings = oasis.ActiveSlamSettings(values)
 
     graph = oasis.read_g2o(args.graph)
+    if graph.num_nodes == 0:
+        raise ValueError(f"{args.graph}: the graph has no vertex")
     current = args.current if args.current is not None else graph.node_ids[-1]
     if not graph.has_node(current):
-        raise KeyError(f"--current: node {current} is not a vertex of {args.graph}")
+        raise ValueError(f"--current: node {current} is not a vertex of {args.graph}")
+    saliency = oasis.read_saliency_csv(args.saliency, graph.node_ids)
     if args.optimize:
         summary = graph.optimize()
         if not summary.usable:
-            raise RuntimeError(f"--optimize: the solver failed: {summary}")
+            raise PlanningFailure(f"--optimize: the solver failed: {summary}")
         print(f"optimized: {summary}")
-    for number, (node, saliency) in csv_rows(args.saliency, (2,)):
-        if not graph.has_node(int(node)) or not 0.0 <= saliency <= 1.0:
-            raise ValueError(f"{args.saliency}: line {number}: node {int(node)} unknown or saliency {saliency} not in [0, 1]")
-        graph.set_metadata(int(node), oasis.NodeMetadata(graph.metadata(int(node)).time, saliency))
+    for node, value in saliency:
+        graph.set_metadata(node, oasis.NodeMetadata(graph.metadata(node).time, value))
     snapshot = graph.take_snapshot()
-    lookahead = lookahead_poses(args.lookahead, graph.estimate(current))
+    lookahead = oasis.read_lookahead_csv(args.lookahead, graph.estimate(current))
+    if graph.is_fixed(current):
+        raise ValueError(f"--current: node {current} is fixed (the gauge): its covariance is zero; plan from a node "
+                         "that moves")
 
-    settings = oasis.ActiveSlamSettings({
-        "depth_sigma": 0, "attitude_sigma": 0, "iterations": args.iterations, "budget_ms": args.budget_ms,
-        "max_revisit_distance": args.max_revisit_distance, "seed": args.seed})
     marginal = oasis.CovarianceRecovery(snapshot).marginal(current)
     current_uncertainty = oasis.utility(marginal, settings["utility"])
     if not (current_uncertainty > 0 and math.isfinite(current_uncertainty)):
-        raise RuntimeError(f"the current node {current} has no positive-definite covariance: is it the fixed node?")
-    threshold = THRESHOLD_FACTOR * current_uncertainty
-    settings = settings.with_values({"uncertainty_threshold": threshold})
+        raise PlanningFailure(f"the current node {current} has no positive-definite covariance (U "
+                              f"{current_uncertainty}): is it the fixed node?")
+    if auto_threshold:
+        settings = settings.with_values({"uncertainty_threshold": THRESHOLD_FACTOR * current_uncertainty})
+    threshold = float(settings["uncertainty_threshold"])
 
     registry = oasis.PluginRegistry()
     registry.register_builtin_plugins()
     host = oasis.PluginHost()
     host.add(registry, "active_slam", settings)
     host.start_all()
-    host.dispatch(snapshot)  # trains the saliency GP
+    host.dispatch(snapshot)  # trains (and fits) the saliency GP
     state = host.states()[0]
     if not state.enabled:
-        raise RuntimeError(f"the planner failed: {state.failure}")
+        raise PlanningFailure(f"training the saliency GP: {state.failure}")
     result = host.active_slam().plan(current, lookahead)
 
     print(result.stats)
@@ -139,7 +129,7 @@ def main(argv):
           f"{result.explore_uncertainty:.4g}; threshold {threshold:.4g}")
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(plan_json(result, current, current_uncertainty, threshold), f)
+            json.dump(plan_json(result, current, current_uncertainty, threshold), f, allow_nan=False)
             f.write("\n")
     return 0
 
@@ -147,6 +137,9 @@ def main(argv):
 if __name__ == "__main__":
     try:
         sys.exit(main(sys.argv[1:]))
-    except (ValueError, KeyError, RuntimeError, OSError) as error:
+    except (ValueError, KeyError, OSError) as error:  # what the user gave
+        print(f"plan_from_g2o: {error.args[0] if isinstance(error, KeyError) else error}", file=sys.stderr)
+        sys.exit(EXIT_BAD_INPUT)
+    except (PlanningFailure, RuntimeError) as error:
         print(f"plan_from_g2o: {error}", file=sys.stderr)
-        sys.exit(1)
+        sys.exit(EXIT_PLANNING_FAILURE)

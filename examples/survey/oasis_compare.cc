@@ -103,7 +103,11 @@ int main(int argc, char** argv) {
                imagery->description.c_str(), total_runs, jobs);
   const auto runs_or = RunComparison(
       *scenario, strategies, seeds, jobs, [&](unsigned seed) { return imagery->Make(seed); },
-      [](const ComparisonRun& run, int finished, int total) {
+      [](const ComparisonRun& run, const oasis::Status& error, int finished, int total) {
+        if (!error.ok()) {
+          std::fprintf(stderr, "  [%d/%d] %s seed %u: failed\n", finished, total, ToString(run.strategy), run.seed);
+          return;
+        }
         const SurveySummary s = run.result.Summarize();
         std::fprintf(stderr, "  [%d/%d] %s seed %u: path %.1f m, mean U/U_upper %.2f, %.1f s\n", finished, total,
                      ToString(run.strategy), run.seed, s.path_length_m, s.exploration_mean_uncertainty_fraction,

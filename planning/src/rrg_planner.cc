@@ -101,11 +101,41 @@ double SecondsSince(TerminationCondition::Clock::time_point start) {
 }
 }  // namespace
 
+namespace {
+
+// The nominal policy's poses (look-ahead and after it) are discretized every pose_spacing metres,
+// each discrete pose holding its links: a policy this many times pose_spacing long would take
+// gigabytes (a look-ahead pose 10⁶ m away took > 3 GB), so it is refused instead.
+constexpr double kMaxPolicyPoses = 20000.0;
+
+Status CheckPolicyLength(const PlanningProblem& problem, double pose_spacing) {
+  Eigen::Vector3d previous = problem.snapshot->position(*problem.snapshot->IndexOf(problem.current_node));
+  double length = 0.0;
+  for (const Pose3& pose : problem.lookahead) {
+    length += (pose.translation - previous).norm();
+    previous = pose.translation;
+  }
+  for (size_t k = 0; problem.after_lookahead && k < problem.after_lookahead->size(); ++k) {
+    length += ((*problem.after_lookahead)[k].translation - previous).norm();
+    previous = (*problem.after_lookahead)[k].translation;
+  }
+  if (length / pose_spacing > kMaxPolicyPoses) {
+    return InvalidArgumentError("PlanningProblem: the nominal policy (look-ahead and after it) is " +
+                                std::to_string(length) + " m long, more than " +
+                                std::to_string(static_cast<int>(kMaxPolicyPoses)) + " poses at pose_spacing " +
+                                std::to_string(pose_spacing) + " m");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
 Status RrgPlanner::Setup(PlanningProblem problem) {
   Clear();
   const auto start = TerminationCondition::Clock::now();
   OASIS_RETURN_IF_ERROR(options_.Validate());
   OASIS_RETURN_IF_ERROR(problem.Validate());
+  OASIS_RETURN_IF_ERROR(CheckPolicyLength(problem, options_.pose_spacing));
   auto problem_copy = std::make_unique<PlanningProblem>(std::move(problem));
   OASIS_ASSIGN_OR_RETURN(CovarianceRecovery covariance,
                          CovarianceRecovery::Create(problem_copy->snapshot));

@@ -3,6 +3,9 @@
 
 #include <memory>
 #include <string>
+#include <unordered_set>
+#include <utility>
+#include <vector>
 
 #include "bindings.h"
 #include "oasis/core/g2o_io.h"
@@ -11,6 +14,7 @@
 #include "oasis/factors/attitude_factor.h"
 #include "oasis/factors/camera_registration_factor.h"
 #include "oasis/factors/depth_factor.h"
+#include "oasis/support/plan_inputs.h"
 #include "pose_conversions.h"
 #include "snapshot_holder.h"
 
@@ -46,7 +50,6 @@ SolveSummary Optimize(PoseGraph& graph, int max_iterations, double function_tole
   options.max_iterations = max_iterations;
   options.function_tolerance = function_tolerance;
   options.num_threads = num_threads;
-  py::gil_scoped_release release;  // Ceres runs without Python
   return ValueOrThrow(graph.Optimize(options));
 }
 
@@ -148,6 +151,27 @@ void BindBackend(py::module_& m) {
         py::arg("graph"), py::arg("path"),
         "Writes the nodes, fixed nodes and relative-pose factors (whole or not at all); returns the number of "
         "factors g2o cannot hold (camera, depth, attitude, prior), which are left out.");
+
+  // oasis_plan's input files (examples/plan/README.md), read by the same code.
+  m.def("read_saliency_csv",
+        [](const std::string& path, const std::vector<NodeId>& known_nodes) {
+          const std::unordered_set<NodeId> known(known_nodes.begin(), known_nodes.end());
+          std::vector<std::pair<NodeId, double>> values;
+          for (const plan::SaliencyValue& value : ValueOrThrow(plan::ReadSaliencyFile(path, known))) {
+            values.emplace_back(value.node, value.saliency);
+          }
+          return values;
+        },
+        py::arg("path"), py::arg("known_nodes"),
+        "oasis_plan's saliency CSV (node_id,saliency) as [(node, saliency)]; ValueError names the line (an "
+        "unknown or repeated node, a saliency outside [0, 1]), KeyError when the file cannot be opened.");
+  m.def("read_lookahead_csv",
+        [](const std::string& path, const Pose3& start) {
+          return ValueOrThrow(plan::LookaheadPoses(ValueOrThrow(plan::ReadLookaheadFile(path)), start));
+        },
+        py::arg("path"), py::arg("start"),
+        "oasis_plan's look-ahead CSV (x,y,z[,qx,qy,qz,qw]) as poses, a point without rotation taking start's; "
+        "ValueError names the line.");
 }
 
 }  // namespace oasis::python

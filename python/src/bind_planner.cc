@@ -20,19 +20,32 @@ namespace py = pybind11;
 namespace oasis::python {
 namespace {
 
-// A config value's text: bools as true/false, numbers as Python's repr (the shortest text that
-// reads back exactly), lists and tuples as comma-separated items, strings as they are.
-std::string ConfigText(const py::handle& value) {
-  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
-  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
-    std::string text;
-    for (const py::handle item : value) text += (text.empty() ? "" : ",") + ConfigText(item);
-    return text;
+// A config value's text: bools as true/false, integers in decimal, other numbers as the shortest
+// text that reads back exactly (Python's repr of the float), strings as they are, and a list or
+// tuple of those as comma-separated items. ValueError for anything else (nested lists too).
+std::string ScalarText(const py::handle& value, const std::string& key) {
+  static const py::object numpy_bool = py::module_::import("numpy").attr("bool_");
+  if (py::isinstance<py::bool_>(value) || py::isinstance(value, numpy_bool)) {
+    return value.cast<bool>() ? "true" : "false";
   }
-  return py::repr(value).cast<std::string>();
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::hasattr(value, "__index__")) return py::str(py::int_(py::reinterpret_borrow<py::object>(value)));
+  if (py::hasattr(value, "__float__")) return py::repr(py::float_(py::reinterpret_borrow<py::object>(value)));
+  throw py::value_error("config key '" + key + "': a value must be a number, a bool, a string or a flat list of "
+                        "them, got " + py::repr(value).cast<std::string>());
 }
 
+std::string ConfigText(const py::handle& value, const std::string& key) {
+  if (!py::isinstance<py::list>(value) && !py::isinstance<py::tuple>(value)) return ScalarText(value, key);
+  std::string text;
+  for (const py::handle item : value) {
+    if (py::isinstance<py::list>(item) || py::isinstance<py::tuple>(item)) {
+      throw py::value_error("config key '" + key + "': a list of lists is not a setting");
+    }
+    text += (text.empty() ? "" : ",") + ScalarText(item, key);
+  }
+  return text;
+}
 
 py::dict DictFromConfig(const PluginConfig& config) {
   py::dict values;
@@ -53,7 +66,10 @@ ActiveSlamSettings SettingsFrom(const py::dict& values, const ActiveSlamSettings
 
 PluginConfig ConfigFromDict(const py::dict& values) {
   PluginConfig config;
-  for (const auto& [key, value] : values) ThrowIfError(config.Set(py::str(key).cast<std::string>(), ConfigText(value)));
+  for (const auto& [key, value] : values) {
+    const std::string name = py::str(key).cast<std::string>();
+    ThrowIfError(config.Set(name, ConfigText(value, name)));
+  }
   return config;
 }
 
@@ -87,7 +103,7 @@ void BindPlanner(py::module_& m) {
                     return keys;
                   },
                   "Every key: name, doc (units, range, the paper's symbol), default, is_bool.")
-      .def("__eq__", [](const ActiveSlamSettings& a, const ActiveSlamSettings& b) { return a == b; })
+      .def("__eq__", [](const ActiveSlamSettings& a, const ActiveSlamSettings& b) { return a == b; }, py::is_operator())
       .def("__repr__", [](const ActiveSlamSettings& s) { return "ActiveSlamSettings(\n" + s.ToConfig().ToString() + ")"; });
 
   py::class_<PlannerStats>(m, "PlannerStats", "Table 3 statistics of a planning event.")
@@ -143,7 +159,6 @@ void BindPlanner(py::module_& m) {
       .def("plan",
            [](ActiveSlamPlugin& plugin, NodeId current, const std::vector<Pose3>& lookahead,
               const std::optional<std::vector<Pose3>>& after_lookahead) {
-             py::gil_scoped_release release;
              return ValueOrThrow(plugin.Plan(current, lookahead, after_lookahead));
            },
            py::arg("current"), py::arg("lookahead"), py::arg("after_lookahead") = py::none(),
@@ -187,10 +202,7 @@ void BindPlanner(py::module_& m) {
            "Creates plugin `name` from the registry and initializes it with `config` (a dict or ActiveSlamSettings).")
       .def("start_all", [](PluginHost& host) { ThrowIfError(host.StartAll()); })
       .def("dispatch",
-           [](PluginHost& host, const SnapshotHolder& snapshot) {
-             py::gil_scoped_release release;
-             host.Dispatch(snapshot);
-           },
+           [](PluginHost& host, const SnapshotHolder& snapshot) { host.Dispatch(snapshot); },
            py::arg("snapshot"))
       .def("stop_all", [](PluginHost& host) { ThrowIfError(host.StopAll()); })
       .def("states", &PluginHost::states)

@@ -68,7 +68,8 @@ py::dict RunComparison(const std::string& scenario_name, const std::string& scen
   const survey::Scenario scenario = ChosenScenario(scenario_name, scenario_file, planner);
   std::vector<survey::Strategy> strategies;
   for (const std::string& name : strategy_names) strategies.push_back(ValueOrThrow(survey::ParseStrategy(name)));
-  if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (jobs < 0) throw py::value_error("jobs must be >= 0 (0: one per core), got " + std::to_string(jobs));
+  if (jobs == 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<survey::ComparisonRun> runs;
   {
     py::gil_scoped_release release;

@@ -24,6 +24,16 @@ int CheckedIndex(const InformationSnapshot& snapshot, int i) {
   return i;
 }
 
+// A canonical CSC copy of a scipy.sparse or dense matrix: its index arrays checked in full (the
+// conversion to Eigen trusts them) and duplicate entries summed. ValueError (SciPy's) otherwise.
+Eigen::SparseMatrix<double> CheckedSparse(const py::object& matrix) {
+  const py::module_ sparse = py::module_::import("scipy.sparse");
+  py::object csc = sparse.attr("csc_matrix")(matrix, py::arg("dtype") = "float64", py::arg("copy") = true);
+  csc.attr("check_format")(py::arg("full_check") = true);
+  csc.attr("sum_duplicates")();  // also sorts each column's rows
+  return csc.cast<Eigen::SparseMatrix<double>>();
+}
+
 }  // namespace
 
 void BindSnapshot(py::module_& m) {
@@ -69,8 +79,8 @@ void BindSnapshot(py::module_& m) {
            },
            py::arg("i"), py::arg("j"), py::arg("block"), "Adds block to Λ_ij and its transpose to Λ_ji (i ≠ j).")
       .def("set_information",
-           [](SnapshotBuilder& builder, const Eigen::SparseMatrix<double>& information) {
-             ThrowIfError(builder.SetInformation(information));
+           [](SnapshotBuilder& builder, const py::object& information) {
+             ThrowIfError(builder.SetInformation(CheckedSparse(information)));
            },
            py::arg("information"), "The whole Λ (scipy.sparse or dense, 6n × 6n, symmetric), after every node.")
       .def("mark_fixed", [](SnapshotBuilder& builder, NodeId id) { ThrowIfError(builder.MarkFixed(id)); }, py::arg("id"))

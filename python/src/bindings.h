@@ -1,6 +1,8 @@
 // The parts of the module `oasis`, each binding one layer in the C++ names (module.cc calls them
 // in dependency order). Rotations cross as [qx, qy, qz, qw] (g2o's order), vectors and matrices
-// as NumPy arrays, Λ as scipy.sparse.
+// as NumPy arrays, Λ as scipy.sparse. The GIL stays held in every call into a graph, a host or a
+// plugin: they are not thread-safe, so Python threads must not run in them at once (only
+// run_survey and run_comparison, which share nothing with Python, release it).
 #pragma once
 
 #include <pybind11/pybind11.h>

@@ -83,6 +83,12 @@ TEST(RrgPlannerTest, InvalidOptionsAndProblemsNameTheField) {
   PlanningProblem no_snapshot = fixture->problem;
   no_snapshot.snapshot = nullptr;
   EXPECT_TRUE(Contains(planner.Setup(no_snapshot).message(), "snapshot"));
+  // A look-ahead pose 10^6 m away would be discretized into millions of poses (gigabytes).
+  PlanningProblem far_lookahead = fixture->problem;
+  far_lookahead.lookahead.push_back(Pose3(Eigen::Vector3d(1e6, 0.0, 0.0), Eigen::Quaterniond::Identity()));
+  const Status far = planner.Setup(far_lookahead);
+  EXPECT_EQ(far.code(), StatusCode::kInvalidArgument);
+  EXPECT_TRUE(Contains(far.message(), "nominal policy")) << far.message();
   EXPECT_FALSE(planner.is_set_up());
 
   ASSERT_TRUE(planner.Setup(fixture->problem).ok());

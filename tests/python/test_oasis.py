@@ -130,7 +130,7 @@ class PoseGraphTest(unittest.TestCase):
 
     def test_bad_input_raises_with_the_message(self):
         graph = chain_graph(2)
-        with self.assertRaisesRegex(RuntimeError, "1"):  # AlreadyExists
+        with self.assertRaisesRegex(RuntimeError, "node 1 is already in the graph"):  # AlreadyExists
             graph.add_node(1, oasis.Pose3())
         with self.assertRaises(KeyError) as missing:
             graph.estimate(9)
@@ -173,8 +173,9 @@ class G2oTest(unittest.TestCase):
             oasis.read_g2o(path, information="lenient")
         with self.assertRaises(KeyError):
             oasis.read_g2o(os.path.join(directory, "none.g2o"))
-        with self.assertRaises(Exception):
-            oasis.write_g2o(chain_graph(), os.path.join(directory, "no-such-dir", "out.g2o"))
+        unwritable = os.path.join(directory, "no-such-dir", "out.g2o")
+        with self.assertRaisesRegex(RuntimeError, f"cannot write {unwritable}"):
+            oasis.write_g2o(chain_graph(), unwritable)
 
 
 @unittest.skipIf(scipy is None, "needs SciPy (Debian: python3-scipy): Λ crosses as scipy.sparse")
@@ -215,6 +216,27 @@ class SnapshotTest(unittest.TestCase):
         np.testing.assert_array_equal(snapshot.information_block(1, 2), expected[6:12, 12:18])
         self.assertEqual(snapshot.fixed_node_indices, [])
 
+    def test_malformed_and_non_canonical_sparse_information(self):
+        builder, information = self.builder()
+        corrupt = scipy.sparse.csc_matrix(information)
+        corrupt.indices[5] = 10 ** 8  # an index array SciPy builds without a full check
+        with self.assertRaisesRegex(ValueError, "index"):
+            builder.set_information(corrupt)
+        # Unsorted rows and duplicate entries (a valid matrix, not canonical): summed, in order.
+        rows, cols = np.nonzero(information)
+        values = information[rows, cols]
+        order = np.random.default_rng(1).permutation(len(values))
+        halves = scipy.sparse.csc_matrix((np.r_[values[order] / 2, values[order] / 2],
+                                          (np.r_[rows[order], rows[order]], np.r_[cols[order], cols[order]])),
+                                         shape=information.shape)
+        builder.set_information(halves)
+        builder.set_has_gauge(True)
+        snapshot = builder.build()
+        np.testing.assert_allclose(snapshot.information.toarray(), information, rtol=1e-15)
+        np.testing.assert_allclose(snapshot.information_block(0, 1), information[0:6, 6:12], rtol=1e-15)
+        builder.set_information(information)  # a dense array is taken too
+        np.testing.assert_array_equal(builder.build().information.toarray(), information)
+
     def test_covariance_recovery_equals_the_dense_inverse(self):
         builder, information = self.builder()
         builder.set_information(scipy.sparse.csc_matrix(information))
@@ -241,7 +263,7 @@ class SnapshotTest(unittest.TestCase):
             builder.mark_fixed(99)
         with self.assertRaisesRegex(RuntimeError, "10"):  # AlreadyExists
             builder.add_node(10, oasis.Pose3())
-        with self.assertRaisesRegex(RuntimeError, "no nodes|without nodes|node"):
+        with self.assertRaisesRegex(RuntimeError, "without nodes"):
             oasis.SnapshotBuilder().build()
         builder.set_information(scipy.sparse.csc_matrix(information))
         snapshot = builder.build()  # no gauge given
@@ -291,7 +313,21 @@ class SettingsTest(unittest.TestCase):
         exact = 1.0 / 3.0
         self.assertEqual(float(settings.with_values({"uncertainty_threshold": exact})["uncertainty_threshold"]), exact)
 
+    def test_numpy_values_and_comparisons(self):
+        settings = oasis.ActiveSlamSettings({"alpha": np.float64(0.75), "iterations": np.int64(7),
+                                             "warm_start": np.bool_(True),
+                                             "odometry_sigma": list(np.array([0.1, 0.1, 0.02, 0.004, 0.004, 0.02]))})
+        self.assertEqual((settings["alpha"], settings["iterations"], settings["warm_start"]), ("0.75", "7", "true"))
+        self.assertEqual(settings["odometry_sigma"], "0.1,0.1,0.02,0.004,0.004,0.02")
+        self.assertFalse(settings == 5)
+
     def test_bad_values_name_the_key(self):
+        nested = []
+        nested.append(nested)  # a list that holds itself
+        with self.assertRaisesRegex(ValueError, "config key 'alpha': a list of lists is not a setting"):
+            oasis.ActiveSlamSettings({"alpha": nested})
+        with self.assertRaisesRegex(ValueError, "config key 'alpha': a value must be a number"):
+            oasis.ActiveSlamSettings({"alpha": {"a": 1}})
         with self.assertRaisesRegex(ValueError, "alpha"):
             oasis.ActiveSlamSettings({"alpha": "1.5x"})
         with self.assertRaisesRegex(ValueError, "never read.*'iteratons'"):
@@ -353,40 +389,81 @@ class PlannerTest(unittest.TestCase):
         self.assertIn("iterations", str(result.stats))
         for field in ("weighted_uncertainty", "predicted_cost", "revisit_distance", "explore_uncertainty",
                       "explore_cost", "expected_registrations", "horizon_uncertainty",
-                      "explore_horizon_uncertainty", "revisit_path"):
-            getattr(result, field)
+                      "explore_horizon_uncertainty"):
+            self.assertTrue(math.isfinite(getattr(result, field)), field)
+        self.assertEqual(len(result.revisit_path) > 0, result.action == "revisit")
         with self.assertRaisesRegex(KeyError, "current|99"):
             plugin.plan(99, lookahead)
+        with self.assertRaisesRegex(ValueError, "nominal policy"):  # millions of poses otherwise
+            plugin.plan(current, lookahead + [oasis.Pose3([1e6, 0.0, 0.0])])
         with self.assertRaisesRegex(KeyError, "no active SLAM plugin 'other'"):
             host.active_slam("other")
         host.stop_all()
         self.assertFalse(host.states()[0].running)
 
+    def plans(self, directory, flags, name):
+        """oasis_plan's and plan_from_g2o.py's JSON and exit codes for the same flags."""
+        example = os.path.join(SOURCE_DIR, "examples", "python", "plan_from_g2o.py")
+        cpp_json, py_json = os.path.join(directory, f"{name}-cpp.json"), os.path.join(directory, f"{name}-py.json")
+        cpp = subprocess.run([os.path.join(BIN_DIR, "oasis_plan"), *flags, f"--json={cpp_json}"], capture_output=True,
+                             text=True, timeout=600, env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
+        py = subprocess.run([sys.executable, example, *[f.replace("--max_revisit_distance", "--d_upper") for f in flags],
+                             f"--json={py_json}"], capture_output=True, text=True, timeout=600)
+        reports = []
+        for path, result in ((cpp_json, cpp), (py_json, py)):
+            if result.returncode == 0:
+                with open(path) as f:
+                    reports.append(json.load(f))
+            else:
+                reports.append(None)
+        return (cpp.returncode, py.returncode), reports, py.stderr
+
     def test_the_example_plans_as_oasis_plan(self):
-        """On scripts/plan_example's inputs with its flags (--max_revisit_distance given as --d_upper)."""
+        """On scripts/plan_example's inputs with its flags (--max_revisit_distance given as --d_upper), and with
+        more planner settings as flags."""
         directory = scratch("plan-example")
         graph, saliency, lookahead = plan_example(directory)
-        flags = [f"--graph={graph}", f"--saliency={saliency}", f"--lookahead={lookahead}"]
-        flags += [flag.replace("--max_revisit_distance", "--d_upper") for flag in PLAN_EXAMPLE_FLAGS]
-        py_json = os.path.join(directory, "py.json")
-        example = os.path.join(SOURCE_DIR, "examples", "python", "plan_from_g2o.py")
-        python = subprocess.run([sys.executable, example, *flags, f"--json={py_json}"],
-                                capture_output=True, text=True, timeout=600)
-        self.assertEqual(python.returncode, 0, python.stderr)
-        with open(os.path.join(directory, "plan.json")) as f:
-            cpp = json.load(f)
-        with open(py_json) as f:
-            py = json.load(f)
-        self.assertEqual(sorted(py), sorted(cpp))
-        self.assertEqual(py["action"], cpp["action"])
-        self.assertEqual(py["predicted_uncertainty"], cpp["predicted_uncertainty"])
-        self.assertEqual(py["predicted_length_m"], cpp["predicted_length_m"])
-        for key in cpp:
-            if key != "stats":
-                self.assertEqual(py[key], cpp[key], key)
-        for key, value in cpp["stats"].items():
-            if "seconds" not in key:
-                self.assertEqual(py["stats"][key], value, key)
+        inputs = [f"--graph={graph}", f"--saliency={saliency}", f"--lookahead={lookahead}"]
+        for name, extra in (("example", []), ("settings", ["--alpha=0.75", "--noprune_dominated", "--seed=3"])):
+            with self.subTest(flags=name):
+                codes, (cpp, py), stderr = self.plans(directory, inputs + PLAN_EXAMPLE_FLAGS + extra, name)
+                self.assertEqual(codes, (0, 0), stderr)
+                self.assertEqual(sorted(py), sorted(cpp))
+                self.assertEqual(py["action"], cpp["action"])
+                self.assertEqual(py["predicted_uncertainty"], cpp["predicted_uncertainty"])
+                self.assertEqual(py["predicted_length_m"], cpp["predicted_length_m"])
+                for key in cpp:
+                    if key != "stats":
+                        self.assertEqual(py[key], cpp[key], key)
+                for key, value in cpp["stats"].items():
+                    if "seconds" not in key:
+                        self.assertEqual(py["stats"][key], value, key)
+        # Bad input: exit code 1 from both, and the message names what is wrong.
+        with open(saliency) as f:
+            first = f.readline()
+        twice = os.path.join(directory, "twice.csv")
+        with open(twice, "w") as f:
+            f.write(first + first)
+        bad = [f"--graph={graph}", f"--saliency={twice}", f"--lookahead={lookahead}"]
+        codes, _, stderr = self.plans(directory, bad, "bad")
+        self.assertEqual(codes, (1, 1))
+        self.assertIn("listed twice", stderr)
+
+    def test_reads_oasis_plans_input_files(self):
+        directory = scratch("plan-inputs")
+        _, saliency, lookahead = plan_example(directory)
+        values = oasis.read_saliency_csv(saliency, list(range(39)))
+        self.assertEqual(len(values), 39)
+        self.assertEqual(values[0], (0, 0.1))
+        poses = oasis.read_lookahead_csv(lookahead, oasis.Pose3([6.0, 4.0, -5.0]))
+        self.assertEqual(len(poses), 7)
+        np.testing.assert_array_equal(poses[4].rotation, ROTATION_180_Z)
+        with self.assertRaisesRegex(ValueError, "line 1: node 0 is not a vertex of the graph"):
+            oasis.read_saliency_csv(saliency, [1, 2])
+        with self.assertRaises(KeyError):
+            oasis.read_lookahead_csv(os.path.join(directory, "none.csv"), oasis.Pose3())
+        with self.assertRaisesRegex(ValueError, "1 mm"):
+            oasis.read_lookahead_csv(lookahead, oasis.Pose3([6.0, 4.5, -5.0]))  # the first pose is the start
 
     def test_the_numpy_example_plans(self):
         example = os.path.join(SOURCE_DIR, "examples", "python", "plan_from_numpy.py")
@@ -452,6 +529,8 @@ class SimulatorTest(unittest.TestCase):
         self.assertTrue(os.path.isfile(os.path.join(out, "proposed-seed2", "saliency_map.csv")))
         with self.assertRaisesRegex(ValueError, "at least one strategy and one seed"):
             oasis.run_comparison(scenario="basin-band", seeds=[])
+        with self.assertRaisesRegex(ValueError, "jobs must be >= 0"):
+            oasis.run_comparison(scenario="basin-band", jobs=-1)
 
     def test_bad_input_raises_with_the_message(self):
         with self.assertRaisesRegex(ValueError, "'zigzag'"):

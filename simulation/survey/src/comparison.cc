@@ -4,6 +4,8 @@
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include "oasis/base/atomic_file.h"
@@ -31,26 +33,40 @@ StatusOr<std::vector<ComparisonRun>> RunComparison(const Scenario& scenario, con
   std::atomic<size_t> next{0};
   int finished = 0;
   std::mutex lock;
+  // One run; an exception (e.g. std::bad_alloc) becomes its error instead of ending the process.
+  const auto run_one = [&](ComparisonRun& run) -> Status {
+    try {
+      OASIS_ASSIGN_OR_RETURN(run.simulator, SurveySimulator::Create(scenario, run.strategy, run.seed,
+                                                                    imagery ? imagery(run.seed) : nullptr));
+      OASIS_ASSIGN_OR_RETURN(run.result, run.simulator->Run());
+      return Status::Ok();
+    } catch (const std::exception& error) {
+      return InternalError(std::string("exception: ") + error.what());
+    } catch (...) {
+      return InternalError("unknown exception");
+    }
+  };
   const auto worker = [&] {
     for (size_t i = next++; i < runs.size(); i = next++) {
       ComparisonRun& run = runs[i];
-      StatusOr<std::unique_ptr<SurveySimulator>> simulator =
-          SurveySimulator::Create(scenario, run.strategy, run.seed, imagery ? imagery(run.seed) : nullptr);
-      StatusOr<SurveyResult> result = simulator.ok() ? (*simulator)->Run() : StatusOr<SurveyResult>(simulator.status());
-      if (result.ok()) {
-        run.result = std::move(result).value();
-        run.simulator = std::move(simulator).value();
-      } else {
-        errors[i] = result.status().WithContext(std::string(ToString(run.strategy)) + " seed " + std::to_string(run.seed));
+      const Status status = run_one(run);
+      if (!status.ok()) {
+        errors[i] = status.WithContext(std::string(ToString(run.strategy)) + " seed " + std::to_string(run.seed));
       }
       std::lock_guard<std::mutex> guard(lock);
       ++finished;
-      if (progress && errors[i].ok()) progress(run, finished, static_cast<int>(runs.size()));
+      if (progress) progress(run, errors[i], finished, static_cast<int>(runs.size()));
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(runs.size())); ++j) threads.emplace_back(worker);
+  Status spawned = Status::Ok();
+  try {
+    for (int j = 0; j < std::min<int>(jobs, static_cast<int>(runs.size())); ++j) threads.emplace_back(worker);
+  } catch (const std::system_error& error) {  // no thread could be made: the started ones finish the runs
+    if (threads.empty()) spawned = InternalError(std::string("cannot start a thread: ") + error.what());
+  }
   for (std::thread& thread : threads) thread.join();
+  OASIS_RETURN_IF_ERROR(spawned);
   for (const Status& error : errors) OASIS_RETURN_IF_ERROR(error);
   // By strategy in the order given, then seed.
   std::stable_sort(runs.begin(), runs.end(), [&](const ComparisonRun& a, const ComparisonRun& b) {

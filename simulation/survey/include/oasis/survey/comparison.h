@@ -31,14 +31,15 @@ inline constexpr const char* kSyntheticImageryDescription =
 
 // The imagery of one run, made for its seed; empty: the scenario's synthetic model.
 using ImageryFactory = std::function<std::unique_ptr<KeyframeImagery>(unsigned seed)>;
-// Told of each finished run (under a lock, from the thread that ran it): the run, how many runs
-// have finished and how many there are.
-using ComparisonProgress = std::function<void(const ComparisonRun& run, int finished, int total)>;
+// Told of each finished run (under a lock, from the thread that ran it): the run, its error (OK
+// when it succeeded), how many runs have finished and how many there are.
+using ComparisonProgress =
+    std::function<void(const ComparisonRun& run, const Status& error, int finished, int total)>;
 
 // Every strategy × seed, the proposed planner's runs first (they take longest, so the threads
 // finish together), on `jobs` threads (≥ 1). The runs come back by strategy (in the order given)
-// and seed. InvalidArgument for no strategy, no seed or jobs < 1; a failed run's error names its
-// strategy and seed.
+// and seed. InvalidArgument for no strategy, no seed or jobs < 1; a failed run's error (an exception
+// in a run becomes Internal) names its strategy and seed.
 StatusOr<std::vector<ComparisonRun>> RunComparison(const Scenario& scenario, const std::vector<Strategy>& strategies,
                                                    const std::vector<unsigned>& seeds, int jobs,
                                                    const ImageryFactory& imagery = {},

@@ -1,4 +1,5 @@
-// The input files and list-valued flags of oasis_plan (README.md in this folder has the formats).
+// The input files of oasis_plan and of examples/python/plan_from_g2o.py (examples/plan/README.md
+// has the formats).
 //
 //   saliency CSV    node_id,saliency            one keyframe per line, saliency in [0, 1]
 //   look-ahead CSV  x,y,z[,qx,qy,qz,qw]         one pose per line, in the order the robot visits

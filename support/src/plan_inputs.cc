@@ -1,4 +1,4 @@
-#include "plan_inputs.h"
+#include "oasis/support/plan_inputs.h"
 
 #include <cmath>
 #include <cstdlib>
