@@ -19,20 +19,8 @@ namespace py = pybind11;
 namespace oasis::python {
 namespace {
 
-py::dict SummaryDict(const survey::SurveyResult& result) {
-  const survey::SurveySummary s = result.Summarize();
-  return py::dict(py::arg("scenario") = result.scenario, py::arg("strategy") = survey::ToString(result.strategy),
-                  py::arg("seed") = result.seed, py::arg("path_length_m") = s.path_length_m,
-                  py::arg("exploration_mean_uncertainty_fraction") = s.exploration_mean_uncertainty_fraction,
-                  py::arg("exploration_max_uncertainty_fraction") = s.exploration_max_uncertainty_fraction,
-                  py::arg("final_uncertainty_fraction") = s.final_uncertainty_fraction,
-                  py::arg("loop_closures") = s.loop_closures, py::arg("false_loop_closures") = s.false_loop_closures,
-                  py::arg("rejected_registrations") = s.rejected_registrations, py::arg("revisits") = s.revisits,
-                  py::arg("keyframes") = s.keyframes, py::arg("threshold_m_rad") = s.threshold,
-                  py::arg("final_rmse_m") = s.final_rmse_m,
-                  py::arg("planning_events") = result.planning_events.size(),
-                  py::arg("wall_seconds") = result.wall_seconds);
-}
+// A JSON text the programs write (summary.json, compare.json) as the Python value it reads as.
+py::object FromJson(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
 // The scenario a call names (default basin-band) with `planner` read over its planner block, as a
 // scenario file would set it (ActiveSlamSettings keys; Validate refuses those the scenario derives).
@@ -45,7 +33,7 @@ survey::Scenario ChosenScenario(const std::string& name, const std::string& file
   return scenario;
 }
 
-py::dict RunSurvey(const std::string& scenario_name, const std::string& scenario_file, const std::string& strategy,
+py::object RunSurvey(const std::string& scenario_name, const std::string& scenario_file, const std::string& strategy,
                    unsigned seed, const py::dict& planner, const std::string& out) {
   const survey::Scenario scenario = ChosenScenario(scenario_name, scenario_file, planner);
   const survey::Strategy chosen = ValueOrThrow(survey::ParseStrategy(strategy));
@@ -59,10 +47,10 @@ py::dict RunSurvey(const std::string& scenario_name, const std::string& scenario
     ThrowIfError(survey::WriteSurveyFiles(result, out));
     ThrowIfError(survey::WritePictureData(result, simulator->world(), *simulator->final_saliency(), out));
   }
-  return SummaryDict(result);
+  return FromJson(survey::SummaryJson(result));  // summary.json's content
 }
 
-py::dict RunComparison(const std::string& scenario_name, const std::string& scenario_file,
+py::object RunComparison(const std::string& scenario_name, const std::string& scenario_file,
                        const std::vector<std::string>& strategy_names, const std::vector<unsigned>& seeds,
                        const py::dict& planner, const std::string& out, int jobs) {
   const survey::Scenario scenario = ChosenScenario(scenario_name, scenario_file, planner);
@@ -78,19 +66,7 @@ py::dict RunComparison(const std::string& scenario_name, const std::string& scen
   if (!out.empty()) {
     ThrowIfError(survey::WriteComparisonFiles(scenario, survey::kSyntheticImageryDescription, seeds, strategies, runs, out));
   }
-  py::dict medians;
-  for (const survey::StrategyMedians& row : survey::ComparisonMedians(runs, strategies)) {
-    const survey::SurveySummary& m = row.median;
-    medians[survey::ToString(row.strategy)] = py::dict(
-        py::arg("path_length_m") = m.path_length_m,
-        py::arg("exploration_mean_uncertainty_fraction") = m.exploration_mean_uncertainty_fraction,
-        py::arg("exploration_max_uncertainty_fraction") = m.exploration_max_uncertainty_fraction,
-        py::arg("final_uncertainty_fraction") = m.final_uncertainty_fraction, py::arg("loop_closures") = m.loop_closures,
-        py::arg("revisits") = m.revisits, py::arg("final_rmse_m") = m.final_rmse_m,
-        py::arg("median_uncertainty_relative_error") = row.median_uncertainty_relative_error,
-        py::arg("wall_seconds") = row.wall_seconds);
-  }
-  return medians;
+  return FromJson(survey::ComparisonJson(scenario, survey::kSyntheticImageryDescription, seeds, strategies, runs));
 }
 
 }  // namespace
@@ -103,14 +79,15 @@ void BindSimulator(py::module_& m) {
         "basin-band), a strategy (open-loop, det, pdn, proposed), a seed, planner settings over the scenario's "
         "(ActiveSlamSettings keys, e.g. {'iterations': 40, 'budget_ms': 0}). With `out`, writes oasis_survey's "
         "files there (summary.json, trajectory.csv, uncertainty.csv and the pictures' data; "
-        "scripts/draw_pictures.py survey OUT draws them). Returns the summary.");
+        "scripts/draw_pictures.py survey OUT draws them). Returns summary.json's content.");
   m.def("run_comparison", &RunComparison, py::arg("scenario") = "", py::arg("scenario_file") = "",
         py::arg("strategies") = std::vector<std::string>{"open-loop", "det", "pdn", "proposed"},
         py::arg("seeds") = std::vector<unsigned>{1, 2, 3}, py::arg("planner") = py::dict(), py::arg("out") = "",
         py::arg("jobs") = 0,
         "Every strategy over the seeds, as oasis_compare runs it (synthetic imagery), on `jobs` threads (0: one "
         "per core). With `out`, writes oasis_compare's files there (compare.json and each run's; "
-        "scripts/draw_pictures.py compare OUT draws them). Returns each strategy's medians.");
+        "scripts/draw_pictures.py compare OUT draws them). Returns compare.json's content (each strategy's medians "
+        "and runs).");
 }
 
 }  // namespace oasis::python

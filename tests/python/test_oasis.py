@@ -503,13 +503,15 @@ class SimulatorTest(unittest.TestCase):
             self.assertTrue(os.path.isfile(os.path.join(out, file)), file)
         with open(os.path.join(out, "trajectory.csv")) as a, open(os.path.join(directory, "cpp", "trajectory.csv")) as b:
             self.assertEqual(a.read(), b.read())
-        self.assertGreater(summary["planning_events"], 0)
+        self.assertGreater(len(summary["planning_events"]), 0)
+        with open(os.path.join(out, "summary.json")) as f:
+            self.assertEqual(summary, json.load(f))
 
     def test_a_comparison_equals_oasis_compares(self):
         directory = scratch("comparison")
         scenario = tiny_scenario(directory)
         out = os.path.join(directory, "python")
-        medians = oasis.run_comparison(scenario_file=scenario, strategies=["pdn", "proposed"], seeds=[1, 2],
+        report = oasis.run_comparison(scenario_file=scenario, strategies=["pdn", "proposed"], seeds=[1, 2],
                                        planner={"iterations": 4}, out=out, jobs=2)
         run("oasis_compare", f"--scenario_file={scenario}", "--strategies=pdn,proposed", "--seeds=1,2",
             "--iterations=4", "--jobs=2", f"--out={os.path.join(directory, 'cpp')}")
@@ -524,8 +526,8 @@ class SimulatorTest(unittest.TestCase):
         with open(os.path.join(out, "compare.json")) as a, open(os.path.join(directory, "cpp", "compare.json")) as b:
             python_report, cpp_report = json.load(a), json.load(b)
         self.assertEqual(without_times(python_report), without_times(cpp_report))
-        self.assertEqual(medians["proposed"]["path_length_m"], cpp_report["strategies"]["proposed"]["median"]["path_length_m"])
-        self.assertEqual(sorted(medians), ["pdn", "proposed"])
+        self.assertEqual(report, python_report)  # what it returns is what it wrote
+        self.assertEqual(sorted(report["strategies"]), ["pdn", "proposed"])
         self.assertTrue(os.path.isfile(os.path.join(out, "proposed-seed2", "saliency_map.csv")))
         with self.assertRaisesRegex(ValueError, "at least one strategy and one seed"):
             oasis.run_comparison(scenario="basin-band", seeds=[])
