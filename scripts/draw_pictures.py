@@ -361,7 +361,8 @@ def main(argv):
         print(f"draw_pictures: {e}", file=sys.stderr)
         return 1
     where = os.path.commonpath([os.path.dirname(os.path.abspath(path)) for path in drawn]) if drawn else "-"
-    print(f"draw_pictures: drew {len(drawn)} picture{'s' if len(drawn) != 1 else ''} in {os.path.relpath(where)}")
+    shown = os.path.relpath(where) if not os.path.relpath(where).startswith("..") else where
+    print(f"draw_pictures: drew {len(drawn)} picture{'s' if len(drawn) != 1 else ''} in {shown}")
     return 0
 
 
